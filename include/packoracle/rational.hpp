@@ -1,0 +1,44 @@
+// packoracle/rational.hpp — exact numbers (design card, "exactness contract").
+// Number model: every value is an exact GMP rational (mpq_class, which is also what
+// CGAL::Exact_rational is with CGAL_USE_GMPXX). Input text is parsed exactly; doubles appear only
+// beside exact values in output, never in a decision.
+#pragma once
+#include <gmpxx.h>
+
+#include <string>
+#include <string_view>
+
+namespace packoracle {
+
+using Rational = mpq_class;
+
+// How input numbers are read (`--numbers`, issue #2):
+//   decimal  – the exact value of the text ("0.1" is 1/10);
+//   binary64 – the double nearest to that value (what a C#/C++ packer held);
+//   binary32 – the float nearest to it (what jagua-rs/sparrow, which parse f32, held).
+enum class NumberModel { decimal, binary64, binary32 };
+NumberModel parse_number_model(std::string_view name);  // throws Error(invalid_argument)
+const char* to_string(NumberModel model);
+
+// Limits on input numbers: larger values are rejected as number_too_large (never a hang).
+constexpr int kMaxDecimalExponent = 4000;    // |e| in "1.5e-12"
+constexpr double kMaxAbsCoordinate = 1e15;   // |x| must be <= 10^15
+constexpr size_t kMaxNumberBits = 4096;      // bits of numerator or denominator
+
+// Parses "-12.5e-3", "3", "+0.25", ".5", "3/7", "-3/7" exactly. Throws Error(bad_number /
+// number_too_large). No whitespace, no "nan"/"inf", no hex.
+Rational parse_exact(std::string_view text);
+
+// Rounds an exact value to the nearest binary64/binary32 value (ties to even) and returns that
+// float's exact value. decimal returns x unchanged. Throws number_too_large on overflow.
+Rational apply_number_model(const Rational& x, NumberModel model);
+
+// Canonical text: "n" for integers, "p/q" reduced otherwise (q > 0).
+std::string to_string(const Rational& x);
+// The double nearest to x (for display only, beside the exact text).
+double to_double(const Rational& x);
+
+// Checks the magnitude/bit-size limits above; throws number_too_large.
+void check_number_limits(const Rational& x, std::string_view text);
+
+}  // namespace packoracle

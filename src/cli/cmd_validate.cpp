@@ -1,0 +1,34 @@
+// `packoracle validate SHAPE.json`: validates a shape document (§1.1) and prints it normalised
+// (outer CCW, holes CW, exact "p/q" coordinates) with its exact area.
+#include "packoracle/json_io.hpp"
+#include "src/cli/commands.hpp"
+
+namespace packoracle::cli {
+
+void add_validate_command(CLI::App& app, Runner& runner) {
+  struct Opts {
+    std::string input, output = "-", numbers = "decimal";
+  };
+  auto opts = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("validate", "Validate a shape document and print it normalised with its exact area");
+  sub->add_option("SHAPE", opts->input, "shape JSON ({\"outer\": [...], \"holes\": [...]}), - for stdin")->required();
+  sub->add_option("-o,--output", opts->output, "output file (- = stdout)");
+  add_numbers_option(sub, opts->numbers);
+  sub->callback([opts, &runner] {
+    runner.action = [opts] {
+      const NumberModel model = parse_number_model(opts->numbers);
+      const Polygon p = read_shape(read_json_file(opts->input), model, std::nullopt, opts->input);
+      OrderedJson doc = OrderedJson::object();
+      doc["valid"] = true;
+      doc["numbers"] = to_string(model);
+      doc["shape"] = to_json(p);
+      const Rational a = area(p);
+      doc["area"] = to_json(a);
+      doc["area_double"] = to_double(a);
+      write_text_file(opts->output, dump(doc));
+      return ExitCode::ok;
+    };
+  });
+}
+
+}  // namespace packoracle::cli

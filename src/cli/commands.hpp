@@ -1,0 +1,31 @@
+// CLI plumbing shared by the subcommand files (src/cli/cmd_*.cpp). Each file defines one
+// add_*_command that registers a CLI11 subcommand and, when it is selected, stores the action to
+// run after parsing. Actions return an ExitCode; packoracle::Error is turned into exit 3/4/70 by main.
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+#include "packoracle/error.hpp"
+#include "packoracle/rational.hpp"
+
+namespace packoracle::cli {
+
+struct Runner {
+  std::function<ExitCode()> action;
+};
+
+// --numbers decimal|binary64|binary32 (issue #2): shared by every command that reads numbers.
+inline void add_numbers_option(CLI::App* sub, std::string& value) {
+  sub->add_option("--numbers", value, "How input numbers are read: decimal (exact text, default), binary64, binary32")
+      ->check(CLI::IsMember({"decimal", "binary64", "binary32"}))
+      ->default_val("decimal");
+}
+
+void add_validate_command(CLI::App& app, Runner& runner);
+void add_geometry2d_commands(CLI::App& app, Runner& runner);  // nfp, ifp, feasible (cmd_geometry2d.cpp)
+void add_certify_command(CLI::App& app, Runner& runner);      // certify (cmd_certify.cpp)
+void add_geometry3d_commands(CLI::App& app, Runner& runner);  // mesh-check, certify3d, proxy-check, heightmap-check
+
+}  // namespace packoracle::cli

@@ -1,0 +1,226 @@
+// Exact JSON reader (issue #2: "nlohmann-json with its number-string callback").
+#include "packoracle/json_io.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include "packoracle/error.hpp"
+
+namespace packoracle {
+
+namespace {
+
+// Builds a DOM like nlohmann's own parser, but float literals are stored as their text.
+class ExactSax : public nlohmann::json_sax<Json> {
+ public:
+  Json root;
+  bool null() override { return put(Json(nullptr)); }
+  bool boolean(bool v) override { return put(Json(v)); }
+  bool number_integer(number_integer_t v) override { return put(Json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return put(Json(v)); }
+  bool number_float(number_float_t, const string_t& s) override { return put(Json(s)); }
+  bool string(string_t& v) override { return put(Json(v)); }
+  bool binary(binary_t& v) override { return put(Json::binary(v)); }
+  bool start_object(std::size_t) override {
+    Json* p = place(Json::object());
+    stack_.push_back(p);
+    return true;
+  }
+  bool key(string_t& k) override {
+    if (stack_.back()->contains(k)) {
+      error_ = "duplicate key '" + k + "'";
+      return false;
+    }
+    key_ = k;
+    return true;
+  }
+  bool end_object() override {
+    stack_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override {
+    Json* p = place(Json::array());
+    stack_.push_back(p);
+    return true;
+  }
+  bool end_array() override {
+    stack_.pop_back();
+    return true;
+  }
+  bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
+    error_ = "at byte " + std::to_string(pos) + ": " + ex.what();
+    return false;
+  }
+  const std::string& error() const { return error_; }
+
+ private:
+  std::vector<Json*> stack_;
+  std::string key_, error_;
+  Json* place(Json v) {
+    if (stack_.empty()) {
+      root = std::move(v);
+      return &root;
+    }
+    Json& top = *stack_.back();
+    if (top.is_array()) {
+      top.push_back(std::move(v));
+      return &top.back();
+    }
+    top[key_] = std::move(v);
+    return &top[key_];
+  }
+  bool put(Json v) {
+    place(std::move(v));
+    return true;
+  }
+};
+
+}  // namespace
+
+Json parse_json_exact(const std::string& text, const std::string& source_name) {
+  ExactSax sax;
+  const bool ok = Json::sax_parse(text, &sax, nlohmann::detail::input_format_t::json, true, false);
+  if (!ok) {
+    const std::string why = sax.error().empty() ? "invalid JSON" : sax.error();
+    // nlohmann rejects NaN/Infinity literals as syntax errors: say so plainly.
+    throw Error(ErrorCode::json_syntax, source_name + ": " + why);
+  }
+  return std::move(sax.root);
+}
+
+std::string read_text_file(const std::string& path) {
+  if (path == "-") {
+    std::ostringstream ss;
+    ss << std::cin.rdbuf();
+    return ss.str();
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorCode::io_error, "cannot read '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::cout << text;
+    std::cout.flush();
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw Error(ErrorCode::io_error, "cannot write '" + path + "'");
+  out << text;
+  if (!out) throw Error(ErrorCode::io_error, "error writing '" + path + "'");
+}
+
+Json read_json_file(const std::string& path) { return parse_json_exact(read_text_file(path), path); }
+
+void check_keys(const Json& v, std::initializer_list<const char*> allowed, const std::string& where) {
+  if (!v.is_object()) throw Error(ErrorCode::wrong_type, where + " must be an object");
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    bool known = false;
+    for (const char* k : allowed) known = known || it.key() == k;
+    if (!known) {
+      std::string list;
+      for (const char* k : allowed) list += std::string(list.empty() ? "" : ", ") + k;
+      throw Error(ErrorCode::unknown_key, where + ": unknown key '" + it.key() + "' (allowed: " + list + ")");
+    }
+  }
+}
+
+const Json& require(const Json& v, const char* key, const std::string& where) {
+  if (!v.is_object()) throw Error(ErrorCode::wrong_type, where + " must be an object");
+  auto it = v.find(key);
+  if (it == v.end()) throw Error(ErrorCode::missing_key, where + ": missing key '" + key + "'");
+  return *it;
+}
+
+Rational read_number(const Json& v, NumberModel model, const std::string& where) {
+  Rational x;
+  try {
+    if (v.is_number_integer()) {
+      x = v.is_number_unsigned() ? parse_exact(std::to_string(v.get<std::uint64_t>()))
+                                 : parse_exact(std::to_string(v.get<std::int64_t>()));
+    } else if (v.is_string()) {
+      x = parse_exact(v.get<std::string>());
+    } else {
+      throw Error(ErrorCode::wrong_type, "expected a number, got " + std::string(v.type_name()));
+    }
+  } catch (const Error& e) {
+    throw Error(e.code(), where + ": " + e.message(), e.item(), e.vertex());
+  }
+  return apply_number_model(x, model);
+}
+
+Point2 read_point(const Json& v, NumberModel model, const std::string& where) {
+  if (!v.is_array() || v.size() != 2) throw Error(ErrorCode::wrong_type, where + " must be [x, y]");
+  return {read_number(v[0], model, where + "[0]"), read_number(v[1], model, where + "[1]")};
+}
+
+Ring read_ring(const Json& v, NumberModel model, const std::string& where) {
+  if (!v.is_array()) throw Error(ErrorCode::wrong_type, where + " must be an array of [x, y]");
+  Ring r;
+  r.reserve(v.size());
+  for (size_t i = 0; i < v.size(); ++i) {
+    try {
+      r.push_back(read_point(v[i], model, where + "[" + std::to_string(i) + "]"));
+    } catch (const Error& e) {
+      throw Error(e.code(), e.message(), e.item(), static_cast<long>(i));
+    }
+  }
+  return r;
+}
+
+Polygon read_shape(const Json& v, NumberModel model, std::optional<long> item, const std::string& where) {
+  check_keys(v, {"outer", "holes"}, where);
+  try {
+    Ring outer = read_ring(require(v, "outer", where), model, where + ".outer");
+    std::vector<Ring> holes;
+    if (v.contains("holes")) {
+      const Json& hs = v.at("holes");
+      if (!hs.is_array()) throw Error(ErrorCode::wrong_type, where + ".holes must be an array of rings");
+      for (size_t h = 0; h < hs.size(); ++h)
+        holes.push_back(read_ring(hs[h], model, where + ".holes[" + std::to_string(h) + "]"));
+    }
+    return make_polygon(std::move(outer), std::move(holes), item);
+  } catch (const Error& e) {
+    if (item && !e.item()) throw e.with_item(*item);
+    throw;
+  }
+}
+
+OrderedJson to_json(const Rational& x) { return to_string(x); }
+OrderedJson to_json(const Point2& p) { return OrderedJson::array({to_string(p.x), to_string(p.y)}); }
+OrderedJson to_json(const Ring& r) {
+  OrderedJson a = OrderedJson::array();
+  for (const Point2& p : r) a.push_back(to_json(p));
+  return a;
+}
+OrderedJson to_json(const Polygon& p) {
+  OrderedJson o = OrderedJson::object();
+  o["outer"] = to_json(p.outer);
+  OrderedJson hs = OrderedJson::array();
+  for (const Ring& h : p.holes) hs.push_back(to_json(h));
+  o["holes"] = std::move(hs);
+  return o;
+}
+
+std::string dump(const OrderedJson& doc) { return doc.dump(2) + "\n"; }
+
+}  // namespace packoracle
+
+namespace packoracle {
+OrderedJson to_json(const Region& r) {
+  OrderedJson o = OrderedJson::object();
+  OrderedJson faces = OrderedJson::array(), edges = OrderedJson::array(), points = OrderedJson::array();
+  for (const Polygon& f : r.faces) faces.push_back(to_json(f));
+  for (const Segment2& s : r.edges) edges.push_back(OrderedJson::array({to_json(s.a), to_json(s.b)}));
+  for (const Point2& p : r.points) points.push_back(to_json(p));
+  o["faces"] = std::move(faces);
+  o["edges"] = std::move(edges);
+  o["points"] = std::move(points);
+  return o;
+}
+}  // namespace packoracle

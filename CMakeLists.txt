@@ -24,31 +24,41 @@ find_package(Threads REQUIRED)
 set(PACKORACLE_DATA_DEFAULT "${CMAKE_SOURCE_DIR}/../shared/data")
 
 # --- libraries -------------------------------------------------------------------------------
-# Sources are picked up by layer. Files named *_cgal.cpp are the few CGAL-heavy translation units
-# (each costs ~30–90 s and 1–3 GB to compile); everything else is plain C++ over GMP.
-file(GLOB_RECURSE PACKORACLE_ALL_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/geom2d/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/nest2d/*.cpp ${CMAKE_SOURCE_DIR}/src/certify2d/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/geom3d/*.cpp ${CMAKE_SOURCE_DIR}/src/pack3d/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
-set(PACKORACLE_CGAL_SOURCES ${PACKORACLE_ALL_SOURCES})
-list(FILTER PACKORACLE_CGAL_SOURCES INCLUDE REGEX "_cgal\\.cpp$")
-set(PACKORACLE_PLAIN_SOURCES ${PACKORACLE_ALL_SOURCES})
-list(FILTER PACKORACLE_PLAIN_SOURCES EXCLUDE REGEX "_cgal\\.cpp$")
+# One static library per layer, so a layer builds and tests on its own. Files named *_cgal.cpp
+# are the few CGAL-heavy translation units (each ~30–90 s and 1–3 GB to compile); the rest is
+# plain C++ over GMP.
+function(packoracle_layer name)
+  set(dirs ${ARGN})
+  set(globs)
+  foreach(d ${dirs})
+    list(APPEND globs ${CMAKE_SOURCE_DIR}/src/${d}/*.cpp)
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${globs})
+  if(NOT sources)  # a layer not written yet
+    set(sources ${CMAKE_BINARY_DIR}/${name}_empty.cpp)
+    file(WRITE ${sources} "// empty layer\n")
+  endif()
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PkgConfig::GMPXX PkgConfig::MPFR
+                        Threads::Threads PRIVATE CGAL::CGAL)
+  target_compile_definitions(${name} PUBLIC PACKORACLE_VERSION="${PROJECT_VERSION}")
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+endfunction()
 
-add_library(packoracle_lib STATIC ${PACKORACLE_PLAIN_SOURCES} ${PACKORACLE_CGAL_SOURCES})
-target_include_directories(packoracle_lib PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(packoracle_lib
-  PUBLIC nlohmann_json::nlohmann_json PkgConfig::GMPXX PkgConfig::MPFR Threads::Threads
-  PRIVATE CGAL::CGAL)
-target_compile_definitions(packoracle_lib PUBLIC PACKORACLE_VERSION="${PROJECT_VERSION}")
-target_compile_options(packoracle_lib PRIVATE -Wall -Wextra -Wno-unused-parameter)
+packoracle_layer(packoracle_core core geom2d io)          # numbers, errors, JSON, shapes, predicates, Booleans
+packoracle_layer(packoracle_nest2d nest2d)                # NFP, IFP, feasible set, bottom-left (§1.2–1.5)
+packoracle_layer(packoracle_certify2d certify2d)          # layout certification (issue #3)
+packoracle_layer(packoracle_3d geom3d pack3d)             # meshes, scenes (§2, issue #4)
+target_link_libraries(packoracle_nest2d PUBLIC packoracle_core)
+target_link_libraries(packoracle_certify2d PUBLIC packoracle_core packoracle_nest2d)
+target_link_libraries(packoracle_3d PUBLIC packoracle_core)
 
 # --- command-line tool -------------------------------------------------------------------------
 file(GLOB PACKORACLE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(packoracle ${PACKORACLE_CLI_SOURCES})
 target_include_directories(packoracle PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(packoracle PRIVATE packoracle_lib CLI11::CLI11)
+target_link_libraries(packoracle PRIVATE packoracle_core packoracle_nest2d packoracle_certify2d packoracle_3d CLI11::CLI11)
 
 # --- tests ---------------------------------------------------------------------------------------
 if(BUILD_TESTING)

@@ -26,3 +26,10 @@ inline std::string data_root() {
 inline std::string fixture(const std::string& name) { return std::string(PACKORACLE_FIXTURES) + "/" + name; }
 
 }  // namespace packoracle::test
+
+#include <ostream>
+namespace packoracle {
+// RapidCheck prints counterexamples with these (found by ADL).
+inline void showValue(const Point2& p, std::ostream& os) { os << "[\"" << to_string(p.x) << "\", \"" << to_string(p.y) << "\"]"; }
+inline void showValue(const Polygon& p, std::ostream& os) { os << to_json(p).dump(); }
+}  // namespace packoracle

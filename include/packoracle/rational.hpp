@@ -33,6 +33,14 @@ Rational parse_exact(std::string_view text);
 // float's exact value. decimal returns x unchanged. Throws number_too_large on overflow.
 Rational apply_number_model(const Rational& x, NumberModel model);
 
+// p/q reduced. Use this, never mpq_class(p, q): GMP does not reduce that one, and a non-reduced
+// mpq breaks equality tests.
+inline Rational ratio(long p, long q) {
+  Rational r(p, q);
+  r.canonicalize();
+  return r;
+}
+
 // Canonical text: "n" for integers, "p/q" reduced otherwise (q > 0).
 std::string to_string(const Rational& x);
 // The double nearest to x (for display only, beside the exact text).

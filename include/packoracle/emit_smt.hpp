@@ -1,0 +1,32 @@
+// packoracle/emit_smt.hpp — an SMT-LIB2 certificate for a 2D layout (issue #5,
+// `packoracle certify --emit-smt FILE`), so a second, independent tool (z3, cvc5) can confirm a
+// feasibility verdict.
+// Number model: exact rationals in, exact SMT-LIB rationals out ("(/ p q)", negatives "(- t)");
+// no floating point anywhere.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "packoracle/shape.hpp"
+
+namespace packoracle {
+
+// Largest layout emit_smt_layout accepts (the formula grows with items² and edges²).
+constexpr std::size_t kMaxSmtLayoutItems = 20;
+
+// Returns a QF_LRA problem over one point (x, y) that is satisfiable exactly when the layout is
+// INFEASIBLE: some point lies in the interiors of two items, or in the interior of an item and
+// outside the closed container. So `unsat` certifies feasibility (touching is allowed).
+// Inputs are validated polygons already at their final positions (outer CCW, holes CW), items
+// and container may be non-convex with holes. Exactness argument (also in the emitted header):
+// each polygon's interior is encoded exactly on the open vertical slabs between its consecutive
+// vertex x-coordinates (a union of open trapezoids); the infeasibility set is OPEN, and a
+// non-empty open set is not contained in finitely many vertical lines, so it suffices to look
+// for a witness with x different from every vertex x-coordinate.
+// Output is deterministic (byte-identical for the same input).
+// Throws Error(invalid_argument) for more than kMaxSmtLayoutItems items, or for a polygon whose
+// edges cross inside a slab (it was not validated).
+std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>& placed_items);
+
+}  // namespace packoracle

@@ -1,0 +1,35 @@
+// Floating-point filter for the narrow phase of `certify` (issue #3, docs/certify2d.md §4).
+// Number model: each exact rational coordinate is held as a double x̃ with a proven bound
+// |x − x̃| ≤ e (mpq_get_d truncates: e = 2^-52·|x̃| + 2^-1000). A filter answer is returned only
+// when every sign it used is certain; otherwise the caller runs the exact predicates.
+#pragma once
+#include <vector>
+
+#include "packoracle/shape.hpp"
+
+namespace packoracle::certify::detail {
+
+struct FBox {
+  double x0, y0, x1, y1;  // outward-rounded: contains the exact box
+};
+
+struct FPoly {
+  std::vector<double> x, y, ex, ey;          // vertices of all rings, concatenated
+  std::vector<std::pair<int, int>> edges;    // vertex index pairs (directed, interior on the left)
+  FBox box;
+};
+
+FPoly make_fpoly(const Polygon& p);
+
+inline bool boxes_meet(const FBox& a, const FBox& b, double grow = 0) {
+  return a.x0 <= b.x1 + grow && b.x0 <= a.x1 + grow && a.y0 <= b.y1 + grow && b.y0 <= a.y1 + grow;
+}
+
+enum class BoundaryRelation {
+  disjoint,   // certain: no edge of A meets an edge of B (closed segments)
+  crossing,   // certain: two edges cross transversally at a point interior to both
+  unknown,    // some sign could not be certified: use exact predicates
+};
+BoundaryRelation boundary_relation(const FPoly& a, const FPoly& b);
+
+}  // namespace packoracle::certify::detail

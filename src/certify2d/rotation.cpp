@@ -1,0 +1,107 @@
+// Placement transforms for certification (issue #3, docs/certify2d.md §3).
+// Quarter turns are exact (rotated_quarter_turns). Any other angle: θ° → θπ/180 enclosed with
+// MPFR directed rounding, then cos/sin enclosed by the 1-Lipschitz bound |cos x − cos x₀| ≤ |x − x₀|.
+#include <mpfr.h>
+
+#include <algorithm>
+
+#include "packoracle/certify2d.hpp"
+#include "packoracle/error.hpp"
+
+namespace packoracle::certify {
+
+Rational reduce_degrees(const Rational& deg) {
+  // θ − 360·⌊θ/360⌋ exactly
+  Rational q = deg / 360;
+  mpz_class f;
+  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+  Rational r = deg - Rational(f) * 360;
+  r.canonicalize();
+  return r;
+}
+
+namespace {
+
+struct Mpfr {
+  mpfr_t v;
+  explicit Mpfr(int bits) { mpfr_init2(v, bits); }
+  ~Mpfr() { mpfr_clear(v); }
+  Mpfr(const Mpfr&) = delete;
+  Mpfr& operator=(const Mpfr&) = delete;
+};
+
+Rational to_rational(const mpfr_t x) {
+  Rational q;
+  mpfr_get_q(q.get_mpq_t(), x);  // exact: every MPFR number is a dyadic rational
+  return q;
+}
+
+}  // namespace
+
+TrigEnclosure trig_enclosure(const Rational& deg_in, int bits) {
+  if (bits < 64 || bits > 100000) throw Error(ErrorCode::invalid_argument, "mpfr precision must be in [64, 100000]");
+  const Rational deg = reduce_degrees(deg_in);  // in [0, 360): the radian value is ≥ 0
+  // x ∈ [x_lo, x_hi] with x_lo = RNDD(RNDD(π)·θ/180), x_hi = RNDU(RNDU(π)·θ/180), θ ≥ 0.
+  Rational ratio = deg / 180;
+  Mpfr pi_lo(bits), pi_hi(bits), x_lo(bits), x_hi(bits), c(bits), s(bits), w(bits), t(bits);
+  mpfr_const_pi(pi_lo.v, MPFR_RNDD);
+  mpfr_const_pi(pi_hi.v, MPFR_RNDU);
+  mpfr_mul_q(x_lo.v, pi_lo.v, ratio.get_mpq_t(), MPFR_RNDD);
+  mpfr_mul_q(x_hi.v, pi_hi.v, ratio.get_mpq_t(), MPFR_RNDU);
+  mpfr_sub(w.v, x_hi.v, x_lo.v, MPFR_RNDU);  // width of the argument interval
+  const Rational width = to_rational(w.v);
+  TrigEnclosure e;
+  // cos x ∈ [RNDD(cos x_lo) − w, RNDU(cos x_lo) + w]; same for sin (both 1-Lipschitz).
+  mpfr_cos(c.v, x_lo.v, MPFR_RNDD);
+  e.cos_lo = to_rational(c.v) - width;
+  mpfr_cos(c.v, x_lo.v, MPFR_RNDU);
+  e.cos_hi = to_rational(c.v) + width;
+  mpfr_sin(s.v, x_lo.v, MPFR_RNDD);
+  e.sin_lo = to_rational(s.v) - width;
+  mpfr_sin(s.v, x_lo.v, MPFR_RNDU);
+  e.sin_hi = to_rational(s.v) + width;
+  // |cos|, |sin| ≤ 1 always
+  e.cos_lo = std::max(e.cos_lo, Rational(-1));
+  e.sin_lo = std::max(e.sin_lo, Rational(-1));
+  e.cos_hi = std::min(e.cos_hi, Rational(1));
+  e.sin_hi = std::min(e.sin_hi, Rational(1));
+  (void)t;
+  return e;
+}
+
+PlacedShape place(const Polygon& shape, const Rational& rotation_deg, const Point2& t, int bits) {
+  PlacedShape out;
+  const Rational r = reduce_degrees(rotation_deg);
+  const Rational quarters = r / 90;
+  if (quarters.get_den() == 1) {
+    const int k = static_cast<int>(quarters.get_num().get_si());
+    out.polygon = translated(k == 0 ? shape : rotated_quarter_turns(shape, k), t);
+    return out;
+  }
+  // Midpoint map M = [[c, −s], [s, c]] with c, s the interval midpoints. M has det c²+s² > 0, so
+  // it keeps orientation and simplicity. For every point p of the shape,
+  // |R_θ p − M p| ≤ √2·(h_c|x| + h_s|y|) ≤ (3/2)(h_c|x| + h_s|y|), h = half-widths; the maximum over
+  // the polygon is attained at a vertex (a norm of a linear map is convex).
+  const TrigEnclosure e = trig_enclosure(r, bits);
+  const Rational c = (e.cos_lo + e.cos_hi) / 2, s = (e.sin_lo + e.sin_hi) / 2;
+  const Rational hc = (e.cos_hi - e.cos_lo) / 2, hs = (e.sin_hi - e.sin_lo) / 2;
+  Rational worst = 0;
+  auto map_ring = [&](const Ring& ring) {
+    Ring o;
+    o.reserve(ring.size());
+    for (const Point2& p : ring) {
+      o.push_back({c * p.x - s * p.y + t.x, s * p.x + c * p.y + t.y});
+      const Rational d = hc * abs(p.x) + hs * abs(p.y);
+      if (d > worst) worst = d;
+    }
+    return o;
+  };
+  out.polygon.outer = map_ring(shape.outer);
+  for (const Ring& h : shape.holes) out.polygon.holes.push_back(map_ring(h));
+  out.radius = worst * Rational(3, 2);
+  out.exact = false;
+  out.enclosure_width = std::max(e.cos_hi - e.cos_lo, e.sin_hi - e.sin_lo);
+  return out;
+}
+
+}  // namespace packoracle::certify

@@ -1,0 +1,296 @@
+// `packoracle certify LAYOUT ...` (issue #3; docs/certify2d.md §6): exact certification of a 2D
+// layout in packoracle, jagua-rs/sparrow or Frahan format; batch mode with deterministic output.
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "packoracle/certify2d.hpp"
+#include "packoracle/emit_smt.hpp"
+#include "packoracle/layout_formats.hpp"
+#include "packoracle/svg.hpp"
+#include "src/cli/commands.hpp"
+
+namespace packoracle::cli {
+
+namespace {
+
+using certify::Layout;
+using certify::Report;
+using certify::Verdict;
+
+struct CertOpts {
+  std::string input, instance, layout, input_format = "auto", numbers = "decimal", touching = "allowed";
+  std::string spacing = "0", margin = "0", format = "json", svg, smt, batch, output = "-";
+  int jobs = 1, mpfr_bits = 256;
+};
+
+certify::Options make_options(const CertOpts& o) {
+  certify::Options c;
+  c.numbers = parse_number_model(o.numbers);
+  c.touching = o.touching == "forbidden" ? certify::Touching::forbidden : certify::Touching::allowed;
+  // tolerances are user input: read exactly, under the same number model
+  c.spacing = apply_number_model(parse_exact(o.spacing), c.numbers);
+  c.margin = apply_number_model(parse_exact(o.margin), c.numbers);
+  c.mpfr_bits = o.mpfr_bits;
+  if (c.spacing < 0 || c.margin < 0) throw Error(ErrorCode::invalid_argument, "--spacing and --margin must be >= 0");
+  return c;
+}
+
+std::string fmt_double(double d) {
+  std::ostringstream s;
+  s.precision(10);
+  s << d;
+  return s.str();
+}
+
+std::string text_summary(const OrderedJson& d) {
+  std::ostringstream s;
+  s << "verdict: " << d["verdict"].get<std::string>() << "\n";
+  if (d.contains("layout")) s << "layout: " << d["layout"].get<std::string>() << " (" << d["format"].get<std::string>() << ")\n";
+  const auto& c = d["counts"];
+  const auto& m = d["metrics"];
+  s << "placements: " << m["placed_count"].get<long>() << ", candidate pairs: " << c["candidate_pairs"].get<long>() << "\n";
+  s << "checks:";
+  for (auto it = d["checks"].begin(); it != d["checks"].end(); ++it) s << " " << it.key() << "=" << it.value().get<std::string>();
+  s << "\n";
+  s << "overlapping pairs: " << c["overlapping_pairs"].get<long>() << " (max area " << m["max_overlap_area"].get<std::string>() << ")\n";
+  s << "outside container: " << c["container_violations"].get<long>() << ", in holes: " << c["hole_violations"].get<long>()
+    << ", quality zones: " << c["zone_violations"].get<long>() << "\n";
+  s << "touching pairs: " << d["touching_pairs"].get<long>() << ", undecided checks: " << c["undecided_checks"].get<long>() << "\n";
+  // worst violations: by area (overlap/outside/hole), then the rest in order
+  std::vector<const OrderedJson*> vs;
+  for (const auto& v : d["violations"]) vs.push_back(&v);
+  auto weight = [](const OrderedJson* v) {
+    for (const char* k : {"area_double", "area_outside_double"})
+      if (v->contains(k)) return (*v)[k].get<double>();
+    return -1.0;
+  };
+  std::stable_sort(vs.begin(), vs.end(), [&](auto* a, auto* b) { return weight(a) > weight(b); });
+  if (!vs.empty()) s << "worst violations (" << vs.size() << " in all):\n";
+  for (size_t k = 0; k < vs.size() && k < 10; ++k) {
+    const OrderedJson& v = *vs[k];
+    s << "  " << v["kind"].get<std::string>();
+    if (v.contains("items")) s << " items " << v["items"][0].get<long>() << "," << v["items"][1].get<long>();
+    if (v.contains("item")) s << " item " << v["item"].get<long>();
+    if (v.contains("item_id")) s << " (id " << v["item_id"].get<std::string>() << ")";
+    if (v.contains("area")) s << " area " << v["area"].get<std::string>() << " (~" << fmt_double(v["area_double"]) << ")";
+    if (v.contains("area_outside")) s << " area outside " << v["area_outside"].get<std::string>() << " (~" << fmt_double(v["area_outside_double"]) << ")";
+    if (v.contains("distance2")) s << " distance^2 " << v["distance2"].get<std::string>();
+    if (v.contains("witness_double")) s << " witness (" << fmt_double(v["witness_double"][0]) << ", " << fmt_double(v["witness_double"][1]) << ")";
+    if (v.contains("placed")) s << " placed " << v["placed"].dump() << " demand " << (v.contains("demand") ? v["demand"].dump() : v["available"].dump());
+    if (v.contains("rotation")) s << " rotation " << v["rotation"].get<std::string>();
+    if (v.contains("bin_id")) s << " bin " << v["bin_id"].get<std::string>() << " used " << v["used"].dump() << " stock " << v["stock"].dump();
+    s << "\n";
+  }
+  for (const auto& u : d["undecided"]) s << "  undecided " << u["check"].get<std::string>() << ": " << u["reason"].get<std::string>() << "\n";
+  s << "metrics: placed area " << m["placed_area"].get<std::string>() << " (~" << fmt_double(m["placed_area_double"]) << "), utilization ~"
+    << fmt_double(m["utilization_double"]);
+  if (!m["density"].is_null()) s << ", density ~" << fmt_double(m["density_double"]) << ", strip length " << m["strip_length"].get<std::string>();
+  s << "\n";
+  for (const auto& cl : d["claims"]) {
+    s << "claim " << cl["name"].get<std::string>() << ": claimed " << cl["claimed"].dump() << ", exact ";
+    if (cl["exact"].is_string()) s << "~" << fmt_double(cl["exact_double"]);
+    else s << cl["exact"].dump();
+    s << ", agrees to the digits given: " << (cl["agrees_to_digits_given"].get<bool>() ? "yes" : "NO") << "\n";
+  }
+  return s.str();
+}
+
+void write_svg(const Layout& L, const Report& r, const std::string& path) {
+  svg::SvgDocument doc("certify " + L.name + ": " + certify::to_string(r.verdict));
+  doc.begin_layer("container");
+  for (const Polygon& c : r.figure.containers) doc.add_polygon(c, svg::Style::face("#dddddd", 0.5));
+  doc.begin_layer("items");
+  for (size_t i = 0; i < r.figure.placed.size(); ++i)
+    doc.add_polygon(r.figure.placed[i], svg::Style::face("#4a7fc1", 0.35), std::to_string(i));
+  doc.begin_layer("violations");
+  for (const Polygon& q : r.figure.overlap_regions) doc.add_polygon(q, svg::Style::face("#e00000", 0.9));
+  for (const Polygon& q : r.figure.outside_regions) doc.add_polygon(q, svg::Style::face("#ff8c00", 0.9));
+  for (const Point2& w : r.figure.witnesses) doc.add_point(w, svg::Style::marker("#d00000", 3.0));
+  doc.add_legend(svg::LegendKind::face, svg::Style::face("#4a7fc1", 0.35), "placed item");
+  doc.add_legend(svg::LegendKind::face, svg::Style::face("#e00000", 0.9), "overlap region (exact)");
+  doc.add_legend(svg::LegendKind::face, svg::Style::face("#ff8c00", 0.9), "outside container / in hole");
+  doc.add_legend(svg::LegendKind::marker, svg::Style::marker("#d00000"), "exact witness");
+  doc.add_note("overlapping pairs: " + std::to_string(r.overlapping_pairs) + ", outside: " + std::to_string(r.container_violations) +
+               ", in holes: " + std::to_string(r.hole_violations) + ", quality zones: " + std::to_string(r.zone_violations) +
+               ", touching: " + std::to_string(r.touching_pairs));
+  doc.write(path);
+}
+
+void write_smt(const Layout& L, const Report& r, const std::string& path) {
+  if (L.containers.size() != 1) throw Error(ErrorCode::invalid_argument, "--emit-smt needs a layout with one container");
+  // exact polygons only: the enclosure midpoint of an irrational rotation is not the item
+  for (const auto& v : r.doc["inexact_rotations"])
+    throw Error(ErrorCode::invalid_argument, "--emit-smt needs exact placements (item " + std::to_string(v["item"].get<long>()) +
+                                                 " has a rotation that is not a multiple of 90 degrees)");
+  write_text_file(path, emit_smt_layout(L.containers[0].shape, r.figure.placed));
+}
+
+// Certifies one input file (one or several layouts); returns documents in order.
+std::vector<std::pair<Layout, Report>> run_one(const std::string& path, const std::string& instance, const CertOpts& o,
+                                               const certify::Options& co) {
+  certify::ReadRequest rq;
+  rq.layout_path = path;
+  if (!instance.empty()) rq.instance_path = instance;
+  if (!o.layout.empty()) rq.layout_name = o.layout;
+  rq.format = certify::parse_input_format(o.input_format);
+  rq.numbers = co.numbers;
+  std::vector<std::pair<Layout, Report>> out;
+  for (Layout& L : certify::read_layouts(rq)) {
+    Report r = certify::certify(L, co);
+    if (!L.instance_path.empty() && L.instance_path != path) r.doc["instance"] = L.instance_path;
+    out.emplace_back(std::move(L), std::move(r));
+  }
+  return out;
+}
+
+OrderedJson error_doc(const Error& e) {
+  OrderedJson err = OrderedJson::object();
+  err["code"] = to_string(e.code());
+  err["message"] = e.message();
+  err["item"] = e.item() ? OrderedJson(*e.item()) : OrderedJson(nullptr);
+  err["vertex"] = e.vertex() ? OrderedJson(*e.vertex()) : OrderedJson(nullptr);
+  return err;
+}
+
+ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
+  namespace fs = std::filesystem;
+  std::istringstream in(read_text_file(o.batch));
+  const fs::path base = o.batch == "-" ? fs::current_path() : fs::absolute(fs::path(o.batch)).parent_path();
+  struct Job {
+    std::string layout, instance, layout_abs, instance_abs;
+  };
+  std::vector<Job> jobs;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    Job j;
+    if (!(ls >> j.layout) || j.layout[0] == '#') continue;
+    ls >> j.instance;
+    auto resolve = [&](const std::string& p) { return p.empty() || fs::path(p).is_absolute() ? p : (base / p).lexically_normal().string(); };
+    j.layout_abs = resolve(j.layout);
+    j.instance_abs = resolve(j.instance);
+    jobs.push_back(std::move(j));
+  }
+  std::vector<std::string> lines(jobs.size());
+  std::vector<int> worst(jobs.size(), 0);  // 0 ok, 1 undecided, 2 infeasible, 3 error
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex err_mu;
+  auto worker = [&] {
+    for (size_t k; (k = next++) < jobs.size();) {
+      const Job& j = jobs[k];
+      std::string text, summary;
+      try {
+        for (auto& [L, r] : run_one(j.layout_abs, j.instance_abs, o, co)) {
+          OrderedJson doc = OrderedJson::object();
+          doc["file"] = j.layout;
+          for (auto it = r.doc.begin(); it != r.doc.end(); ++it) doc[it.key()] = it.value();
+          text += doc.dump() + "\n";
+          const int w = r.verdict == Verdict::infeasible ? 2 : r.verdict == Verdict::undecided ? 1 : 0;
+          worst[k] = std::max(worst[k], w);
+          summary += std::string(summary.empty() ? "" : ",") + certify::to_string(r.verdict);
+        }
+      } catch (const Error& e) {
+        OrderedJson doc = OrderedJson::object();
+        doc["file"] = j.layout;
+        doc["error"] = error_doc(e);
+        text = doc.dump() + "\n";
+        worst[k] = 3;
+        summary = std::string("error ") + to_string(e.code());
+      } catch (const std::bad_alloc&) {
+        OrderedJson doc = OrderedJson::object();
+        doc["file"] = j.layout;
+        doc["error"] = error_doc(Error(ErrorCode::resource_limit, "out of memory"));
+        text = doc.dump() + "\n";
+        worst[k] = 1;
+        summary = "undecided (out of memory)";
+      } catch (const std::exception& e) {  // never let an exception escape a worker thread
+        OrderedJson doc = OrderedJson::object();
+        doc["file"] = j.layout;
+        doc["error"] = error_doc(Error(ErrorCode::internal, e.what()));
+        text = doc.dump() + "\n";
+        worst[k] = 3;
+        summary = "internal error";
+      }
+      lines[k] = std::move(text);
+      const size_t d = ++done;
+      std::lock_guard<std::mutex> g(err_mu);
+      std::cerr << "certify: [" << d << "/" << jobs.size() << "] " << j.layout << ": " << summary << "\n";
+    }
+  };
+  const int nthreads = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<size_t>(1, jobs.size()))));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  std::string all;
+  for (const std::string& l : lines) all += l;
+  write_text_file(o.output, all);
+  const int w = jobs.empty() ? 0 : *std::max_element(worst.begin(), worst.end());
+  return w == 3 ? ExitCode::invalid_input : w == 2 ? ExitCode::negative : w == 1 ? ExitCode::undecided : ExitCode::ok;
+}
+
+}  // namespace
+
+void add_certify_command(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<CertOpts>();
+  CLI::App* sub = app.add_subcommand("certify", "Certify a 2D layout exactly: containment, overlaps, demand, orientations, metrics, claims");
+  sub->add_option("LAYOUT", o->input, "layout JSON (packoracle layout, jagua-rs/sparrow solution, Frahan fixture); - for stdin");
+  sub->add_option("--instance", o->instance, "jagua-rs instance JSON (overrides the solution's \"instance\" key)");
+  sub->add_option("--layout", o->layout, "Frahan fixtures: certify only this claimed layout");
+  sub->add_option("--input-format", o->input_format, "auto (default), packoracle, jagua, frahan")
+      ->check(CLI::IsMember({"auto", "packoracle", "jagua", "frahan"}));
+  add_numbers_option(sub, o->numbers);
+  sub->add_option("--touching", o->touching, "allowed (default) or forbidden: reject pairs whose boundaries meet")
+      ->check(CLI::IsMember({"allowed", "forbidden"}));
+  sub->add_option("--spacing", o->spacing, "minimum clearance between items (exact decimal or p/q; default 0)");
+  sub->add_option("--margin", o->margin, "minimum clearance to the container boundary (default 0)");
+  sub->add_option("--format", o->format, "json (default) or text")->check(CLI::IsMember({"json", "text"}));
+  sub->add_option("--svg", o->svg, "write the layout with violations highlighted to this SVG file");
+  sub->add_option("--emit-smt", o->smt, "write an SMT-LIB encoding of the placed polygons to this file");
+  sub->add_option("--batch", o->batch, "list file: one 'layout [instance]' per line; writes JSON Lines in input order");
+  sub->add_option("--jobs", o->jobs, "threads for --batch (output is byte-identical to --jobs 1)")->check(CLI::Range(1, 256));
+  sub->add_option("--mpfr-bits", o->mpfr_bits, "precision of the cos/sin enclosures for angles that are not multiples of 90 (default 256)")
+      ->check(CLI::Range(64, 100000));
+  sub->add_option("-o,--output", o->output, "output file (- = stdout)");
+  sub->callback([o, &runner] {
+    runner.action = [o]() -> ExitCode {
+      const certify::Options co = make_options(*o);
+      if (!o->batch.empty()) {
+        if (!o->input.empty()) throw Error(ErrorCode::invalid_argument, "give either LAYOUT or --batch, not both");
+        if (!o->svg.empty() || !o->smt.empty()) throw Error(ErrorCode::invalid_argument, "--svg/--emit-smt need a single layout, not --batch");
+        return run_batch(*o, co);
+      }
+      if (o->input.empty()) throw Error(ErrorCode::invalid_argument, "certify needs LAYOUT or --batch LIST");
+      auto results = run_one(o->input, o->instance, *o, co);
+      if ((!o->svg.empty() || !o->smt.empty()) && results.size() != 1)
+        throw Error(ErrorCode::invalid_argument, "--svg/--emit-smt need a single layout: pass --layout NAME");
+      if (!o->svg.empty()) write_svg(results[0].first, results[0].second, o->svg);
+      if (!o->smt.empty()) write_smt(results[0].first, results[0].second, o->smt);
+      std::string text;
+      if (o->format == "text") {
+        for (auto& [L, r] : results) text += text_summary(r.doc) + (results.size() > 1 ? "\n" : "");
+      } else if (results.size() == 1 && o->layout.empty() && results[0].first.format != "frahan") {
+        text = dump(results[0].second.doc);
+      } else if (results.size() == 1 && !o->layout.empty()) {
+        text = dump(results[0].second.doc);
+      } else {
+        OrderedJson arr = OrderedJson::array();
+        for (auto& [L, r] : results) arr.push_back(r.doc);
+        text = dump(arr);
+      }
+      write_text_file(o->output, text);
+      int worst = 0;
+      for (auto& [L, r] : results)
+        worst = std::max(worst, r.verdict == Verdict::infeasible ? 2 : r.verdict == Verdict::undecided ? 1 : 0);
+      return worst == 2 ? ExitCode::negative : worst == 1 ? ExitCode::undecided : ExitCode::ok;
+    };
+  });
+}
+
+}  // namespace packoracle::cli

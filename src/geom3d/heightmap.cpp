@@ -1,0 +1,247 @@
+// heightmap-check (§2.1, issue #4): the exact column profile B(m) = min z, T(m) = max z of the
+// solid over each closed grid cell m = [i h,(i+1) h] × [j h,(j+1) h], against the profile sampled
+// the way a fast packer does. Exactness: the solid ∩ column is a polytope whose lowest/highest
+// point lies on the surface, i.e. on some triangle ∩ column; that convex polygon is computed by
+// exact Sutherland–Hodgman clipping of the 3D triangle against the four closed half-spaces of the
+// column, and its z-extremes are attained at its vertices.
+#include "packoracle/heightmap_check.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "packoracle/error.hpp"
+
+namespace packoracle {
+namespace {
+
+using Poly = std::vector<Point3>;
+
+// floor / ceil of a rational as long
+long floor_q(const Rational& q) {
+  mpz_class f;
+  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+  if (!f.fits_slong_p()) throw Error(ErrorCode::resource_limit, "grid index out of range (pitch too small)");
+  return f.get_si();
+}
+long ceil_q(const Rational& q) {
+  mpz_class c;
+  mpz_cdiv_q(c.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+  if (!c.fits_slong_p()) throw Error(ErrorCode::resource_limit, "grid index out of range (pitch too small)");
+  return c.get_si();
+}
+
+// keeps the part of `in` with s·coord(p) ≥ s·c (closed half-space); axis 0 = x, 1 = y
+Poly clip(const Poly& in, int axis, const Rational& c, int s) {
+  Poly out;
+  const std::size_t n = in.size();
+  auto val = [&](const Point3& p) { return Rational(s * ((axis == 0 ? p.x : p.y) - c)); };
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point3 &p = in[k], &q = in[(k + 1) % n];
+    const Rational vp = val(p), vq = val(q);
+    if (sgn(vp) >= 0) out.push_back(p);
+    if ((sgn(vp) > 0 && sgn(vq) < 0) || (sgn(vp) < 0 && sgn(vq) > 0)) {
+      const Rational t = vp / (vp - vq);
+      out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z)});
+    }
+  }
+  return out;
+}
+
+struct Acc {
+  bool solid = false;
+  Rational bottom, top;
+  bool sampled = false;
+  Rational sb, st;
+};
+
+Rational orient2(const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by, const Rational& cx,
+                 const Rational& cy) {
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+}  // namespace
+
+HeightmapReport heightmap_check(const Mesh& mesh, const Rational& h) {
+  if (sgn(h) <= 0) throw Error(ErrorCode::invalid_argument, "--pitch must be > 0");
+  if (mesh.faces.empty()) throw Error(ErrorCode::mesh_open, "the mesh has no faces");
+  HeightmapReport r;
+  r.pitch = h;
+  // grid over the xy bbox of the used vertices
+  Rational xmin, xmax, ymin, ymax;
+  bool first = true;
+  for (const auto& f : mesh.faces)
+    for (auto v : f) {
+      const Point3& p = mesh.vertices.at(v);
+      if (first) {
+        xmin = xmax = p.x, ymin = ymax = p.y;
+        first = false;
+      }
+      xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+    }
+  r.i_min = floor_q(xmin / h), r.i_max = std::max(r.i_min, ceil_q(xmax / h) - 1);
+  r.j_min = floor_q(ymin / h), r.j_max = std::max(r.j_min, ceil_q(ymax / h) - 1);
+  std::map<std::pair<long, long>, Acc> cells;  // key (j, i)
+
+  // closed-cell index range of [lo, hi] along one axis, clamped to the grid
+  auto range = [&](const Rational& lo, const Rational& hi, long gmin, long gmax) {
+    return std::make_pair(std::max(gmin, ceil_q(lo / h) - 1), std::min(gmax, floor_q(hi / h)));
+  };
+  // exact profile
+  for (const auto& f : mesh.faces) {
+    const Point3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]], &c = mesh.vertices[f[2]];
+    const auto [i0, i1] = range(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), r.i_min, r.i_max);
+    const auto [j0, j1] = range(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}), r.j_min, r.j_max);
+    for (long i = i0; i <= i1; ++i) {
+      const Poly px = clip(clip({a, b, c}, 0, i * h, 1), 0, (i + 1) * h, -1);
+      if (px.empty()) continue;
+      for (long j = j0; j <= j1; ++j) {
+        const Poly p = clip(clip(px, 1, j * h, 1), 1, (j + 1) * h, -1);
+        if (p.empty()) continue;
+        Acc& acc = cells[{j, i}];
+        for (const Point3& q : p) {
+          if (!acc.solid) {
+            acc.solid = true;
+            acc.bottom = acc.top = q.z;
+          }
+          if (q.z < acc.bottom) acc.bottom = q.z;
+          if (q.z > acc.top) acc.top = q.z;
+        }
+      }
+    }
+  }
+  // sampled profile: a sample (x, y, z) counts for every closed cell containing (x, y)
+  auto sample = [&](const Rational& x, const Rational& y, const Rational& z) {
+    const auto [i0, i1] = range(x, x, r.i_min, r.i_max);
+    const auto [j0, j1] = range(y, y, r.j_min, r.j_max);
+    for (long i = i0; i <= i1; ++i)
+      for (long j = j0; j <= j1; ++j) {
+        auto it = cells.find({j, i});
+        if (it == cells.end()) continue;  // cannot happen: a sample lies on the surface
+        Acc& acc = it->second;
+        if (!acc.sampled) {
+          acc.sampled = true;
+          acc.sb = acc.st = z;
+        }
+        if (z < acc.sb) acc.sb = z;
+        if (z > acc.st) acc.st = z;
+      }
+  };
+  std::vector<char> used(mesh.vertices.size(), 0);
+  for (const auto& f : mesh.faces)
+    for (auto v : f) used[v] = 1;
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (used[v]) sample(mesh.vertices[v].x, mesh.vertices[v].y, mesh.vertices[v].z);
+  const Rational half = h / 2;
+  for (const auto& f : mesh.faces) {
+    const Point3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]], &c = mesh.vertices[f[2]];
+    sample((a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3);  // centroid
+    const Rational area2 = orient2(a.x, a.y, b.x, b.y, c.x, c.y);
+    if (sgn(area2) == 0) continue;  // vertical triangle: no cell centre has a unique z on it
+    const long i0 = ceil_q((std::min({a.x, b.x, c.x}) - half) / h), i1 = floor_q((std::max({a.x, b.x, c.x}) - half) / h);
+    const long j0 = ceil_q((std::min({a.y, b.y, c.y}) - half) / h), j1 = floor_q((std::max({a.y, b.y, c.y}) - half) / h);
+    for (long i = std::max(i0, r.i_min); i <= std::min(i1, r.i_max); ++i)
+      for (long j = std::max(j0, r.j_min); j <= std::min(j1, r.j_max); ++j) {
+        const Rational x = i * h + half, y = j * h + half;
+        const Rational la = orient2(x, y, b.x, b.y, c.x, c.y) / area2;
+        const Rational lb = orient2(a.x, a.y, x, y, c.x, c.y) / area2;
+        const Rational lc = 1 - la - lb;
+        if (sgn(la) < 0 || sgn(lb) < 0 || sgn(lc) < 0) continue;  // centre outside the projection
+        sample(x, y, la * a.z + lb * b.z + lc * c.z);
+      }
+  }
+  for (auto& [key, acc] : cells) {
+    HeightCell hc;
+    hc.j = key.first, hc.i = key.second;
+    hc.bottom = acc.bottom, hc.top = acc.top;
+    ++r.cells_with_solid;
+    if (acc.sampled) {
+      hc.sampled_bottom = acc.sb, hc.sampled_top = acc.st;
+      Rational d = 0;
+      if (acc.sb - acc.bottom > d) d = acc.sb - acc.bottom;
+      if (acc.top - acc.st > d) d = acc.top - acc.st;
+      hc.deficit = d;
+    } else {
+      ++r.cells_without_sample;
+      hc.deficit = acc.top - acc.bottom;
+    }
+    if (!hc.conservative()) ++r.non_conservative;
+    if (!hc.conservative() && (!r.worst_cell || hc.deficit > r.worst_deficit)) {
+      r.worst_deficit = hc.deficit;
+      r.worst_cell = r.cells.size();
+    }
+    r.cells.push_back(std::move(hc));
+  }
+  return r;
+}
+
+OrderedJson to_json(const HeightmapReport& r, bool all_cells) {
+  OrderedJson o = OrderedJson::object();
+  o["pitch"] = to_json(r.pitch);
+  OrderedJson g = OrderedJson::object();
+  g["i"] = OrderedJson::array({r.i_min, r.i_max});
+  g["j"] = OrderedJson::array({r.j_min, r.j_max});
+  o["grid"] = g;
+  o["cells_with_solid"] = r.cells_with_solid;
+  o["non_conservative"] = r.non_conservative;
+  o["cells_without_sample"] = r.cells_without_sample;
+  o["conservative"] = r.non_conservative == 0;
+  o["worst_deficit"] = to_json(r.worst_deficit);
+  o["worst_deficit_double"] = to_double(r.worst_deficit);
+  o["worst_cell"] = r.worst_cell ? OrderedJson::array({r.cells[*r.worst_cell].i, r.cells[*r.worst_cell].j})
+                                 : OrderedJson(nullptr);
+  OrderedJson cells = OrderedJson::array();
+  for (const HeightCell& c : r.cells) {
+    if (!all_cells && c.conservative()) continue;
+    OrderedJson e = OrderedJson::object();
+    e["i"] = c.i;
+    e["j"] = c.j;
+    e["bottom"] = to_json(c.bottom);
+    e["top"] = to_json(c.top);
+    e["sampled_bottom"] = c.sampled_bottom ? to_json(*c.sampled_bottom) : OrderedJson(nullptr);
+    e["sampled_top"] = c.sampled_top ? to_json(*c.sampled_top) : OrderedJson(nullptr);
+    std::string kind = "conservative";
+    if (!c.sampled_bottom) kind = "no_sample";
+    else if (*c.sampled_bottom > c.bottom && *c.sampled_top < c.top) kind = "bottom_and_top";
+    else if (*c.sampled_bottom > c.bottom) kind = "bottom";
+    else if (*c.sampled_top < c.top) kind = "top";
+    e["kind"] = kind;
+    e["deficit"] = to_json(c.deficit);
+    e["deficit_double"] = to_double(c.deficit);
+    cells.push_back(e);
+  }
+  o[all_cells ? "cells" : "non_conservative_cells"] = cells;
+  return o;
+}
+
+std::string heightmap_svg(const HeightmapReport& r) {
+  const long nx = r.i_max - r.i_min + 1, ny = r.j_max - r.j_min + 1;
+  const long px = std::max(2L, std::min(24L, 1200 / std::max(nx, ny)));
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << nx * px << "\" height=\"" << ny * px
+    << "\" viewBox=\"0 0 " << nx * px << ' ' << ny * px << "\">\n";
+  o << "<title>packoracle heightmap-check: pitch " << to_string(r.pitch) << ", " << r.non_conservative
+    << " non-conservative cells, worst deficit " << to_string(r.worst_deficit) << "</title>\n";
+  o << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+  const double worst = to_double(r.worst_deficit);
+  for (const HeightCell& c : r.cells) {
+    std::string fill;
+    if (c.conservative()) fill = "#9be39b";
+    else if (!c.sampled_bottom) fill = "#5577dd";
+    else {
+      const double t = worst > 0 ? std::min(1.0, to_double(c.deficit) / worst) : 1.0;
+      const int g = static_cast<int>(200 * (1 - t));
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "#ff%02x%02x", g, g);
+      fill = buf;
+    }
+    // y grows upwards in the grid, downwards in SVG
+    o << "<rect x=\"" << (c.i - r.i_min) * px << "\" y=\"" << (r.j_max - c.j) * px << "\" width=\"" << px
+      << "\" height=\"" << px << "\" fill=\"" << fill << "\"><title>(" << c.i << ',' << c.j
+      << ") deficit " << to_string(c.deficit) << "</title></rect>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace packoracle

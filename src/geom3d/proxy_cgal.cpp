@@ -1,0 +1,133 @@
+// proxy-check (issue #4): exact Booleans of closed solids by CGAL corefinement on
+// Surface_mesh<Epeck::Point_3>, exact convex hulls (CGAL::convex_hull_3 with Epeck), and exact
+// volumes of the results by the signed-tetrahedra sum (mesh_volume). Convexity test: a valid
+// solid P is convex iff vol(conv P) = vol(P) (P ⊆ conv P, both closures of their interiors).
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <map>
+
+#include "packoracle/mesh_check.hpp"
+#include "packoracle/proxy_check.hpp"
+
+namespace packoracle {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using SM = CGAL::Surface_mesh<K::Point_3>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+static_assert(std::is_same<CGAL::Exact_rational, mpq_class>::value, "CGAL must use GMPXX");
+
+SM to_sm(const Mesh& m) {
+  SM sm;
+  std::vector<SM::Vertex_index> vs;
+  vs.reserve(m.vertices.size());
+  for (const Point3& p : m.vertices) vs.push_back(sm.add_vertex(K::Point_3(K::FT(p.x), K::FT(p.y), K::FT(p.z))));
+  for (const auto& f : m.faces)
+    if (sm.add_face(vs[f[0]], vs[f[1]], vs[f[2]]) == SM::null_face())
+      throw Error(ErrorCode::mesh_non_manifold, "face cannot be added to a halfedge mesh (non-manifold)");
+  return sm;
+}
+
+Mesh from_sm(const SM& sm) {
+  Mesh m;
+  std::map<SM::Vertex_index, std::uint32_t> id;
+  for (auto v : sm.vertices()) {
+    const K::Point_3& p = sm.point(v);
+    id[v] = static_cast<std::uint32_t>(m.vertices.size());
+    m.vertices.push_back({CGAL::exact(p.x()), CGAL::exact(p.y()), CGAL::exact(p.z())});
+  }
+  for (auto f : sm.faces()) {
+    std::vector<std::uint32_t> idx;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) idx.push_back(id.at(v));
+    for (std::size_t k = 1; k + 1 < idx.size(); ++k) m.faces.push_back({idx[0], idx[k], idx[k + 1]});
+  }
+  return m;
+}
+
+enum class Op { unite, subtract, intersect };
+
+Mesh boolean(const Mesh& a, const Mesh& b, Op op) {
+  if (a.faces.empty()) return op == Op::unite ? b : Mesh{};
+  if (b.faces.empty()) return op == Op::intersect ? Mesh{} : a;
+  SM x = to_sm(a), y = to_sm(b), out;
+  bool ok = false;
+  switch (op) {
+    case Op::unite: ok = PMP::corefine_and_compute_union(x, y, out); break;
+    case Op::subtract: ok = PMP::corefine_and_compute_difference(x, y, out); break;
+    case Op::intersect: ok = PMP::corefine_and_compute_intersection(x, y, out); break;
+  }
+  if (!ok)
+    throw Error(ErrorCode::resource_limit,
+                "corefinement cannot represent the Boolean result as a manifold mesh (e.g. solids touching "
+                "along an edge); the answer is undecided");
+  return from_sm(out);
+}
+
+}  // namespace
+
+Mesh mesh_union(const Mesh& a, const Mesh& b) { return boolean(a, b, Op::unite); }
+Mesh mesh_difference(const Mesh& a, const Mesh& b) { return boolean(a, b, Op::subtract); }
+Mesh mesh_intersection(const Mesh& a, const Mesh& b) { return boolean(a, b, Op::intersect); }
+
+Mesh convex_hull(const Mesh& m) {
+  std::vector<K::Point_3> pts;
+  std::vector<char> used(m.vertices.size(), 0);
+  for (const auto& f : m.faces)
+    for (auto v : f) used[v] = 1;
+  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+    if (used[i]) pts.emplace_back(K::FT(m.vertices[i].x), K::FT(m.vertices[i].y), K::FT(m.vertices[i].z));
+  SM hull;
+  CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
+  return from_sm(hull);
+}
+
+ProxyReport proxy_check(const Mesh& mesh, const std::vector<Mesh>& pieces) {
+  if (pieces.empty()) throw Error(ErrorCode::invalid_argument, "proxy-check needs at least one piece");
+  require_valid_solid(mesh, -1);
+  for (std::size_t i = 0; i < pieces.size(); ++i) require_valid_solid(pieces[i], static_cast<long>(i));
+  ProxyReport r;
+  r.mesh_volume = mesh_volume(mesh);
+  r.all_convex = true;
+  Mesh u;
+  for (const Mesh& p : pieces) {
+    ProxyPieceReport pr;
+    pr.volume = mesh_volume(p);
+    pr.hull_volume = mesh_volume(convex_hull(p));
+    pr.convex = pr.hull_volume == pr.volume;
+    r.all_convex = r.all_convex && pr.convex;
+    r.pieces.push_back(pr);
+    u = mesh_union(u, p);
+  }
+  r.union_volume = mesh_volume(u);
+  r.missed_volume = mesh_volume(mesh_difference(mesh, u));
+  r.false_volume = mesh_volume(mesh_difference(u, mesh));
+  return r;
+}
+
+OrderedJson to_json(const ProxyReport& r) {
+  OrderedJson o = OrderedJson::object();
+  o["mesh_volume"] = to_json(r.mesh_volume);
+  o["union_volume"] = to_json(r.union_volume);
+  o["missed_volume"] = to_json(r.missed_volume);
+  o["missed_volume_double"] = to_double(r.missed_volume);
+  o["false_volume"] = to_json(r.false_volume);
+  o["false_volume_double"] = to_double(r.false_volume);
+  o["all_convex"] = r.all_convex;
+  OrderedJson ps = OrderedJson::array();
+  for (const auto& p : r.pieces) {
+    OrderedJson e = OrderedJson::object();
+    e["volume"] = to_json(p.volume);
+    e["hull_volume"] = to_json(p.hull_volume);
+    e["convex"] = p.convex;
+    e["concavity_volume"] = to_json(p.hull_volume - p.volume);
+    ps.push_back(e);
+  }
+  o["pieces"] = ps;
+  return o;
+}
+
+}  // namespace packoracle

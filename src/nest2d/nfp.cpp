@@ -1,0 +1,536 @@
+// No-fit polygon with exact cracks (§1.2, issue #2 kernel 1; design in docs/nfp_ifp.md).
+//   closure  = A ⊕ (−B)                     CGAL reduced convolution (nfp_cgal.cpp)
+//   O        = int A ⊕ int(−B)              the open overlap locus
+//   cracks   = int(closure) \ O             lower-dimensional; carried by reduced-convolution segments
+// Crack recovery: split the reduced-convolution segments at their mutual intersections; each open
+// piece has a constant status (∂O ⊆ reduced convolution, docs/nfp_ifp.md §2); a piece that is not on
+// ∂closure lies in int(closure) and is a crack iff the direct test says B+m does not overlap A.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "packoracle/error.hpp"
+#include "packoracle/predicates.hpp"
+#include "src/geom2d/internal.hpp"
+#include "src/nest2d/nest_internal.hpp"
+
+namespace packoracle {
+namespace detail {
+
+namespace {
+
+// Double approximations for filters: get_d truncates (relative error < 2^-52); two ulps outward
+// make a box that surely contains the exact value.
+inline double down(const Rational& v) {
+  const double d = v.get_d();
+  return std::nextafter(std::nextafter(d, -INFINITY), -INFINITY);
+}
+inline double up(const Rational& v) {
+  const double d = v.get_d();
+  return std::nextafter(std::nextafter(d, INFINITY), INFINITY);
+}
+
+struct Vec {
+  Rational x, y;
+  double dx, dy;
+};
+Vec make_vec(const Point2& a, const Point2& b) {
+  Vec v{b.x - a.x, b.y - a.y, 0, 0};
+  v.dx = v.x.get_d();
+  v.dy = v.y.get_d();
+  return v;
+}
+// Filtered signs of cross(a, b) and dot(a, b): the double result decides when it exceeds a bound on
+// its error (inputs within 2u relative, 3 roundings), otherwise GMP decides.
+int cross_sign(const Vec& a, const Vec& b) {
+  const double p = a.dx * b.dy, q = a.dy * b.dx, d = p - q;
+  const double bound = (std::fabs(p) + std::fabs(q)) * 1e-15 + 1e-300;
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return sgn(a.x * b.y - a.y * b.x);
+}
+int dot_sign(const Vec& a, const Vec& b) {
+  const double p = a.dx * b.dx, q = a.dy * b.dy, d = p + q;
+  const double bound = (std::fabs(p) + std::fabs(q)) * 1e-15 + 1e-300;
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return sgn(a.x * b.x + a.y * b.y);
+}
+
+struct VertexCone {
+  const Point2* v;
+  Vec in, out;
+  int turn;  // +1 convex, 0 straight, −1 reflex (interior on the left of every ring)
+};
+struct DirectedEdge {
+  const Point2 *a, *b;
+  Vec d;
+};
+
+void collect(const Polygon& p, std::vector<VertexCone>& verts, std::vector<DirectedEdge>& edges) {
+  auto ring = [&](const Ring& r) {
+    const size_t n = r.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Point2& prev = r[(i + n - 1) % n];
+      const Point2& cur = r[i];
+      const Point2& next = r[(i + 1) % n];
+      VertexCone c{&cur, make_vec(prev, cur), make_vec(cur, next), 0};
+      c.turn = cross_sign(c.in, c.out);
+      verts.push_back(std::move(c));
+      edges.push_back({&cur, &next, make_vec(cur, next)});
+    }
+  };
+  ring(p.outer);
+  for (const Ring& h : p.holes) ring(h);
+}
+
+// Is direction d in the closed angular range from c.in to c.out (counter-clockwise) of a convex or
+// straight vertex? This is the convolution pairing condition (Guibas et al.; Behar & Lien's reduced
+// convolution keeps exactly these pairs with convex vertices); closed, so parallel edges are kept.
+bool in_cone(const Vec& d, const VertexCone& c) {
+  if (c.turn < 0) return false;
+  const int s1 = cross_sign(c.in, d), s2 = cross_sign(d, c.out);
+  if (s1 < 0 || s2 < 0) return false;
+  if (s1 == 0 && dot_sign(c.in, d) < 0) return false;
+  if (s2 == 0 && dot_sign(d, c.out) < 0) return false;
+  return true;
+}
+
+Point2 add(const Point2& a, const Point2& b) { return {a.x + b.x, a.y + b.y}; }
+
+bool xy_less(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+
+struct DBox {
+  double x0, y0, x1, y1;
+};
+DBox dbox(const Point2& a, const Point2& b) {
+  return {std::min(down(a.x), down(b.x)), std::min(down(a.y), down(b.y)), std::max(up(a.x), up(b.x)),
+          std::max(up(a.y), up(b.y))};
+}
+inline bool dbox_meet(const DBox& p, const DBox& q) {
+  return p.x0 <= q.x1 && q.x0 <= p.x1 && p.y0 <= q.y1 && q.y0 <= p.y1;
+}
+
+struct CSeg {
+  Point2 a, b;
+  DBox box;
+  bool use_x;
+  std::vector<Point2> cuts;
+};
+
+// p (known collinear with s) lies on the closed segment s
+bool within(const Point2& p, const CSeg& s) {
+  return std::min(s.a.x, s.b.x) <= p.x && p.x <= std::max(s.a.x, s.b.x) && std::min(s.a.y, s.b.y) <= p.y &&
+         p.y <= std::max(s.a.y, s.b.y);
+}
+
+
+// A closed edge of the closure, with a filter box, for "is this point on ∂closure".
+struct BEdge {
+  const Point2 *a, *b;
+  DBox box;
+};
+
+// ---- Fast direct overlap test (the classification of pieces and points) ------------------------
+// Double approximations with absolute error bounds (ex, ey) and a semi-static filter as in
+// predicates.cpp; when the filter cannot certify a sign, the exact GMP predicate decides.
+constexpr double kU = 1.1102230246251565e-16;  // 2^-53
+struct DPt {
+  const Point2* p;
+  double x, y, ex, ey;
+};
+DPt dpt(const Point2& q) {
+  const double x = q.x.get_d(), y = q.y.get_d();
+  return {&q, x, y, 2 * kU * std::fabs(x) + 1e-300, 2 * kU * std::fabs(y) + 1e-300};
+}
+int orient_f(const DPt& a, const DPt& b, const DPt& c) {
+  const double d1 = b.x - a.x, d2 = c.y - a.y, d3 = b.y - a.y, d4 = c.x - a.x;
+  const double e1 = a.ex + b.ex + kU * std::fabs(d1), e2 = a.ey + c.ey + kU * std::fabs(d2),
+               e3 = a.ey + b.ey + kU * std::fabs(d3), e4 = a.ex + c.ex + kU * std::fabs(d4);
+  const double p1 = d1 * d2, p2 = d3 * d4, det = p1 - p2;
+  const double bound = (std::fabs(d1) * e2 + std::fabs(d2) * e1 + e1 * e2 + kU * std::fabs(p1) + std::fabs(d3) * e4 +
+                        std::fabs(d4) * e3 + e3 * e4 + kU * std::fabs(p2) + kU * std::fabs(det)) * 1.0001 + 1e-290;
+  if (std::isfinite(det) && std::isfinite(bound)) {
+    if (det > bound) return 1;
+    if (det < -bound) return -1;
+  }
+  return orientation(*a.p, *b.p, *c.p);
+}
+// sign of u − v for approximations a ± ea, b ± eb of the exact values
+int cmp_f(double a, double ea, double b, double eb, const Rational& u, const Rational& v) {
+  const double d = a - b, bound = (ea + eb + kU * std::fabs(d)) * 1.0001 + 1e-300;
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return cmp(u, v);
+}
+Location locate_ring_f(const DPt& q, const std::vector<DPt>& r) {
+  int winding = 0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    const DPt& a = r[i];
+    const DPt& b = r[(i + 1) % r.size()];
+    const int ay = cmp_f(a.y, a.ey, q.y, q.ey, a.p->y, q.p->y), by = cmp_f(b.y, b.ey, q.y, q.ey, b.p->y, q.p->y);
+    if (ay > 0 && by > 0) continue;
+    if (ay < 0 && by < 0) {
+      continue;
+    }
+    const int o = orient_f(a, b, q);
+    if (o == 0 && std::min(a.p->x, b.p->x) <= q.p->x && q.p->x <= std::max(a.p->x, b.p->x) && ay * by <= 0)
+      return Location::boundary;
+    if (ay <= 0) {
+      if (by > 0 && o > 0) ++winding;
+    } else if (by <= 0 && o < 0) {
+      --winding;
+    }
+  }
+  return winding != 0 ? Location::inside : Location::outside;
+}
+struct DPoly {
+  std::vector<std::vector<DPt>> rings;  // outer first
+  DBox box;
+};
+DBox dpt_box(const DPt& a, const DPt& b) {
+  return {std::min(a.x - a.ex, b.x - b.ex), std::min(a.y - a.ey, b.y - b.ey), std::max(a.x + a.ex, b.x + b.ex),
+          std::max(a.y + a.ey, b.y + b.ey)};
+}
+Location locate_f(const DPt& q, const DPoly& poly) {
+  const DBox qb = dpt_box(q, q);
+  if (!dbox_meet(qb, poly.box)) return Location::outside;
+  const Location outer = locate_ring_f(q, poly.rings[0]);
+  if (outer != Location::inside) return outer;
+  for (size_t h = 1; h < poly.rings.size(); ++h) {
+    const Location l = locate_ring_f(q, poly.rings[h]);
+    if (l == Location::boundary) return Location::boundary;
+    if (l == Location::inside) return Location::outside;
+  }
+  return Location::inside;
+}
+DPoly make_dpoly(const Polygon& p) {
+  DPoly d;
+  auto ring = [&](const Ring& r) {
+    std::vector<DPt> v;
+    for (const Point2& q : r) v.push_back(dpt(q));
+    d.rings.push_back(std::move(v));
+  };
+  ring(p.outer);
+  for (const Ring& h : p.holes) ring(h);
+  d.box = dpt_box(d.rings[0][0], d.rings[0][0]);
+  for (const DPt& q : d.rings[0]) {
+    const DBox b = dpt_box(q, q);
+    d.box = {std::min(d.box.x0, b.x0), std::min(d.box.y0, b.y0), std::max(d.box.x1, b.x1), std::max(d.box.y1, b.y1)};
+  }
+  return d;
+}
+
+struct FixedSet {
+  const std::vector<Polygon>* polys;
+  std::vector<DPoly> d;
+  const Polygon* moving;
+  DPoly dm;  // the moving polygon at the origin
+};
+
+FixedSet make_fixed_set(const std::vector<Polygon>& fixed, const Polygon& moving) {
+  FixedSet fs{&fixed, {}, &moving, make_dpoly(moving)};
+  for (const Polygon& p : fixed) fs.d.push_back(make_dpoly(p));
+  return fs;
+}
+
+// Splits s and t at their intersection (filtered orientations on the segments' cached doubles).
+void cut_pair(CSeg& s, CSeg& t, const DPt* ds, const DPt* dt) {
+  const int o1 = orient_f(ds[0], ds[1], dt[0]), o2 = orient_f(ds[0], ds[1], dt[1]);
+  if (o1 * o2 > 0) return;
+  const int o3 = orient_f(dt[0], dt[1], ds[0]), o4 = orient_f(dt[0], dt[1], ds[1]);
+  if (o3 * o4 > 0) return;
+  if (o1 * o2 < 0 && o3 * o4 < 0) {
+    const Point2 x = proper_crossing_point(s.a, s.b, t.a, t.b);
+    s.cuts.push_back(x);
+    t.cuts.push_back(x);
+    return;
+  }
+  if (o1 == 0 && within(t.a, s)) s.cuts.push_back(t.a);
+  if (o2 == 0 && within(t.b, s)) s.cuts.push_back(t.b);
+  if (o3 == 0 && within(s.a, t)) t.cuts.push_back(s.a);
+  if (o4 == 0 && within(s.b, t)) t.cuts.push_back(s.b);
+}
+
+thread_local size_t g_fallbacks = 0;  // full direct tests (stats only)
+
+// int(fixed_k) ∩ int(moving + p) ≠ ∅ for some k? Certificates first (a proper edge crossing; a
+// vertex or edge midpoint strictly inside the other polygon), then the full direct predicate.
+bool overlaps_fast(const FixedSet& fs, const Point2& p) {
+  const Polygon moved = translated(*fs.moving, p);
+  const double px = p.x.get_d(), py = p.y.get_d();
+  DPoly dm;
+  {
+    auto ring = [&](const Ring& r, const std::vector<DPt>& base) {
+      std::vector<DPt> v;
+      v.reserve(r.size());
+      for (size_t i = 0; i < r.size(); ++i) {
+        const double x = base[i].x + px, y = base[i].y + py;
+        v.push_back({&r[i], x, y, base[i].ex + 2 * kU * std::fabs(px) + kU * std::fabs(x) + 1e-300,
+                     base[i].ey + 2 * kU * std::fabs(py) + kU * std::fabs(y) + 1e-300});
+      }
+      dm.rings.push_back(std::move(v));
+    };
+    ring(moved.outer, fs.dm.rings[0]);
+    for (size_t h = 0; h < moved.holes.size(); ++h) ring(moved.holes[h], fs.dm.rings[h + 1]);
+    dm.box = dpt_box(dm.rings[0][0], dm.rings[0][0]);
+    for (const DPt& q : dm.rings[0]) {
+      const DBox b = dpt_box(q, q);
+      dm.box = {std::min(dm.box.x0, b.x0), std::min(dm.box.y0, b.y0), std::max(dm.box.x1, b.x1), std::max(dm.box.y1, b.y1)};
+    }
+  }
+  std::vector<std::pair<std::pair<const DPt*, const DPt*>, DBox>> medges;
+  for (const auto& r : dm.rings)
+    for (size_t i = 0; i < r.size(); ++i) medges.push_back({{&r[i], &r[(i + 1) % r.size()]}, dpt_box(r[i], r[(i + 1) % r.size()])});
+  for (size_t k = 0; k < fs.d.size(); ++k) {
+    const DPoly& f = fs.d[k];
+    if (!dbox_meet(f.box, dm.box)) continue;
+    for (const auto& r : f.rings)
+      for (size_t i = 0; i < r.size(); ++i) {
+        const DPt &a = r[i], &b = r[(i + 1) % r.size()];
+        const DBox eb = dpt_box(a, b);
+        if (!dbox_meet(eb, dm.box)) continue;
+        for (const auto& [m, mb] : medges) {
+          if (!dbox_meet(eb, mb)) continue;
+          const int o1 = orient_f(a, b, *m.first), o2 = orient_f(a, b, *m.second);
+          if (o1 * o2 >= 0) continue;
+          const int o3 = orient_f(*m.first, *m.second, a), o4 = orient_f(*m.first, *m.second, b);
+          if (o3 * o4 < 0) return true;
+        }
+      }
+  }
+  for (size_t k = 0; k < fs.d.size(); ++k) {
+    const DPoly& f = fs.d[k];
+    if (!dbox_meet(f.box, dm.box)) continue;
+    for (const auto& r : dm.rings)
+      for (const DPt& q : r)
+        if (locate_f(q, f) == Location::inside) return true;
+    for (const auto& [m, mb] : medges) {
+      if (!dbox_meet(mb, f.box)) continue;
+      const Point2 mid{(m.first->p->x + m.second->p->x) / 2, (m.first->p->y + m.second->p->y) / 2};
+      const double x = (m.first->x + m.second->x) / 2, y = (m.first->y + m.second->y) / 2;
+      const DPt q{&mid, x, y, (m.first->ex + m.second->ex) / 2 + kU * std::fabs(x) + 1e-300,
+                  (m.first->ey + m.second->ey) / 2 + kU * std::fabs(y) + 1e-300};
+      if (locate_f(q, f) == Location::inside) return true;
+    }
+    for (const auto& r : f.rings)
+      for (const DPt& q : r)
+        if (locate_f(q, dm) == Location::inside) return true;
+  }
+  for (size_t k = 0; k < fs.d.size(); ++k) {
+    if (!dbox_meet(fs.d[k].box, dm.box)) continue;
+    ++g_fallbacks;
+    if (interiors_overlap((*fs.polys)[k], moved)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void convolution_segments(const Polygon& a, const Polygon& m, bool reduced, std::vector<Segment2>& out) {
+  std::vector<VertexCone> va, vm;
+  std::vector<DirectedEdge> ea, em;
+  collect(a, va, ea);
+  collect(m, vm, em);
+  for (const DirectedEdge& e : ea)
+    for (const VertexCone& w : vm)
+      if (!reduced || in_cone(e.d, w)) out.push_back({add(*e.a, *w.v), add(*e.b, *w.v)});
+  for (const VertexCone& u : va)
+    for (const DirectedEdge& f : em)
+      if (!reduced || in_cone(f.d, u)) out.push_back({add(*u.v, *f.a), add(*u.v, *f.b)});
+}
+
+bool overlaps_any(const std::vector<Polygon>& fixed, const Polygon& moving, const Point2& p) {
+  const Polygon moved = translated(moving, p);
+  for (const Polygon& f : fixed)
+    if (interiors_overlap(f, moved)) return true;
+  return false;
+}
+
+void normalize_cracks(std::vector<Segment2>& edges, std::vector<Point2>& points) {
+  for (Segment2& s : edges)
+    if (xy_less(s.b, s.a)) std::swap(s.a, s.b);
+  // merge collinear segments that overlap or touch (repeat until stable; crack lists are short)
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (size_t i = 0; i < edges.size() && !merged; ++i)
+      for (size_t j = i + 1; j < edges.size() && !merged; ++j) {
+        Segment2& s = edges[i];
+        const Segment2& t = edges[j];
+        if (orientation(s.a, s.b, t.a) != 0 || orientation(s.a, s.b, t.b) != 0) continue;
+        if (!(on_segment(t.a, s.a, s.b) || on_segment(t.b, s.a, s.b) || on_segment(s.a, t.a, t.b))) continue;
+        if (xy_less(t.a, s.a)) s.a = t.a;
+        if (xy_less(s.b, t.b)) s.b = t.b;
+        edges.erase(edges.begin() + static_cast<long>(j));
+        merged = true;
+      }
+  }
+  std::sort(edges.begin(), edges.end(), [](const Segment2& p, const Segment2& q) {
+    return xy_less(p.a, q.a) || (p.a == q.a && xy_less(p.b, q.b));
+  });
+  std::sort(points.begin(), points.end(), xy_less);
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  points.erase(std::remove_if(points.begin(), points.end(),
+                              [&](const Point2& p) {
+                                for (const Segment2& s : edges)
+                                  if (on_segment(p, s.a, s.b)) return true;
+                                return false;
+                              }),
+               points.end());
+}
+
+void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<bool(const Point2&)>& in_open_set,
+                    NfpStats* stats) {
+  // 1. candidate segments, deduplicated
+  for (Segment2& s : raw)
+    if (xy_less(s.b, s.a)) std::swap(s.a, s.b);
+  std::sort(raw.begin(), raw.end(), [](const Segment2& p, const Segment2& q) {
+    return xy_less(p.a, q.a) || (p.a == q.a && xy_less(p.b, q.b));
+  });
+  raw.erase(std::unique(raw.begin(), raw.end(), [](const Segment2& p, const Segment2& q) { return p.a == q.a && p.b == q.b; }),
+            raw.end());
+  std::vector<CSeg> segs;
+  segs.reserve(raw.size());
+  for (Segment2& s : raw) {
+    CSeg c{s.a, s.b, dbox(s.a, s.b), abs(s.b.x - s.a.x) >= abs(s.b.y - s.a.y), {}};
+    c.cuts.push_back(c.a);
+    c.cuts.push_back(c.b);
+    segs.push_back(std::move(c));
+  }
+  if (stats) stats->segments = segs.size();
+  const auto t0 = std::chrono::steady_clock::now();
+
+  // 2. mutual intersections (sweep on the filter boxes)
+  std::vector<size_t> order(segs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t i, size_t j) { return segs[i].box.x0 < segs[j].box.x0; });
+  std::vector<DPt> dp;
+  dp.reserve(2 * segs.size());
+  for (const CSeg& c : segs) {
+    dp.push_back(dpt(c.a));
+    dp.push_back(dpt(c.b));
+  }
+  for (size_t oi = 0; oi < order.size(); ++oi) {
+    CSeg& s = segs[order[oi]];
+    for (size_t oj = oi + 1; oj < order.size() && segs[order[oj]].box.x0 <= s.box.x1; ++oj) {
+      CSeg& t = segs[order[oj]];
+      if (dbox_meet(s.box, t.box)) cut_pair(s, t, &dp[2 * order[oi]], &dp[2 * order[oj]]);
+    }
+  }
+
+  const auto t1 = std::chrono::steady_clock::now();
+  if (stats) stats->t_cuts += std::chrono::duration<double>(t1 - t0).count();
+  // 3. boundary edges of the closure
+  std::vector<BEdge> bedges;
+  for (const Polygon& p : out.closure) {
+    auto ring = [&](const Ring& r) {
+      for (size_t i = 0; i < r.size(); ++i) bedges.push_back({&r[i], &r[(i + 1) % r.size()], dbox(r[i], r[(i + 1) % r.size()])});
+    };
+    ring(p.outer);
+    for (const Ring& h : p.holes) ring(h);
+  }
+  auto on_closure_boundary = [&](const Point2& q) {
+    const DBox qb = dbox(q, q);
+    for (const BEdge& e : bedges)
+      if (dbox_meet(e.box, qb) && on_segment(q, *e.a, *e.b)) return true;
+    return false;
+  };
+
+  // 4. classify the open pieces. Every candidate point lies in the closure (a convolution point is a
+  // contact translation); off ∂closure a piece lies in int(closure): a crack iff not in O.
+  enum Status : char { boundary, overlap, crack };
+  struct PointInfo {
+    Point2 p;
+    bool all_overlap;
+  };
+  std::vector<PointInfo> pts;
+  for (CSeg& s : segs) {
+    auto key_less = [&](const Point2& p, const Point2& q) { return s.use_x ? p.x < q.x : p.y < q.y; };
+    std::sort(s.cuts.begin(), s.cuts.end(), key_less);
+    s.cuts.erase(std::unique(s.cuts.begin(), s.cuts.end()), s.cuts.end());
+    std::vector<Status> st(s.cuts.size() - 1);
+    for (size_t i = 0; i + 1 < s.cuts.size(); ++i) {
+      const Point2 mid{(s.cuts[i].x + s.cuts[i + 1].x) / 2, (s.cuts[i].y + s.cuts[i + 1].y) / 2};
+      if (stats) ++stats->pieces;
+      if (on_closure_boundary(mid)) {
+        st[i] = boundary;
+        continue;
+      }
+      if (stats) ++stats->inside_pieces;
+      if (stats) ++stats->overlap_tests;
+      if (in_open_set(mid)) {
+        st[i] = overlap;
+      } else {
+        st[i] = crack;
+        out.crack_edges.push_back({s.cuts[i], s.cuts[i + 1]});
+      }
+    }
+    for (size_t i = 0; i < s.cuts.size(); ++i) {
+      const bool ok = (i == 0 || st[i - 1] == overlap) && (i + 1 == s.cuts.size() || st[i] == overlap);
+      pts.push_back({s.cuts[i], ok});
+    }
+  }
+
+  // 5. isolated crack points: a cut point all of whose incident pieces are in O lies in
+  // int(closure) (∂closure near it would be made of incident pieces); it is a crack point iff no
+  // overlap there.
+  std::sort(pts.begin(), pts.end(), [](const PointInfo& a, const PointInfo& b) { return xy_less(a.p, b.p); });
+  for (size_t i = 0; i < pts.size();) {
+    size_t j = i;
+    bool ok = true;
+    for (; j < pts.size() && pts[j].p == pts[i].p; ++j)
+      if (!pts[j].all_overlap) ok = false;
+    if (ok) {
+      if (stats) ++stats->candidate_points;
+      if (stats) ++stats->overlap_tests;
+      if (!in_open_set(pts[i].p)) out.crack_points.push_back(pts[i].p);
+    }
+    i = j;
+  }
+  normalize_cracks(out.crack_edges, out.crack_points);
+  if (stats) stats->t_classify += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+}
+
+Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats) {
+  const Polygon m = reflected(moving);
+  Nfp out;
+  const auto t0 = std::chrono::steady_clock::now();
+  out.closure = minkowski_closure(fixed, m);
+  const auto t1 = std::chrono::steady_clock::now();
+  // reduced-convolution segments of every fixed polygon carry ∂O and the cracks
+  std::vector<Segment2> raw;
+  for (const Polygon& f : fixed) convolution_segments(f, m, true, raw);
+  const FixedSet fs = make_fixed_set(fixed, moving);
+  if (stats) {
+    stats->t_closure += std::chrono::duration<double>(t1 - t0).count();
+    stats->t_segments += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
+  const size_t f0 = g_fallbacks;
+  recover_cracks(out, std::move(raw), [&](const Point2& p) { return overlaps_fast(fs, p); }, stats);
+  if (stats) stats->full_tests += g_fallbacks - f0;
+  return out;
+}
+
+}  // namespace detail
+
+Nfp nfp(const Polygon& fixed, const Polygon& moving) { return detail::nfp_of_set({fixed}, moving); }
+
+bool in_overlap_locus(const Nfp& n, const Point2& p) {
+  bool inside = false;
+  for (const Polygon& c : n.closure)
+    if (locate(p, c) == Location::inside) {
+      inside = true;
+      break;
+    }
+  if (!inside) return false;
+  for (const Segment2& s : n.crack_edges)
+    if (on_segment(p, s.a, s.b)) return false;
+  for (const Point2& q : n.crack_points)
+    if (q == p) return false;
+  return true;
+}
+
+}  // namespace packoracle

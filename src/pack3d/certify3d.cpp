@@ -1,0 +1,374 @@
+// `certify3d`: exact certification of a 3D stone packing (issue #4; docs/certify3d.md).
+#include "packoracle/certify3d.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <memory>
+#include <exception>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "src/pack3d/drop3d.hpp"
+#include "src/pack3d/solid_ops.hpp"
+
+namespace packoracle {
+
+const char* to_string(PairRelation r) {
+  switch (r) {
+    case PairRelation::separate: return "separate";
+    case PairRelation::touching: return "touching";
+    case PairRelation::overlap: return "overlap";
+    case PairRelation::unchecked: return "unchecked";
+  }
+  return "?";
+}
+
+const char* to_string(DropEvent e) {
+  switch (e) {
+    case DropEvent::floor: return "floor";
+    case DropEvent::vertex_face: return "vertex-face";
+    case DropEvent::face_vertex: return "face-vertex";
+    case DropEvent::edge_edge: return "edge-edge";
+    case DropEvent::overlap: return "overlap";
+    case DropEvent::none: return "none";
+  }
+  return "?";
+}
+
+namespace {
+
+// Runs f(i) for i in [0, n) on `jobs` threads. Results are written by index, so the output does not
+// depend on the schedule; the exception of the smallest failing index is rethrown.
+template <class F>
+void parallel_for(std::size_t n, unsigned jobs, F&& f) {
+  if (jobs <= 1 || n <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::mutex mu;
+  std::size_t failed_at = n;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= n) return;
+      try {
+        f(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (i < failed_at) failed_at = i, failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const unsigned t = static_cast<unsigned>(std::min<std::size_t>(jobs, n));
+  for (unsigned k = 0; k < t; ++k) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+bool boxes_meet(const Box3& a, const Box3& b) {  // closed boxes
+  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y &&
+         a.min.z <= b.max.z && b.min.z <= a.max.z;
+}
+bool boxes_meet_xy(const Box3& a, const Box3& b) {
+  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
+}
+Rational box_volume(const Box3& b) { return (b.max.x - b.min.x) * (b.max.y - b.min.y) * (b.max.z - b.min.z); }
+
+Rational det(const Matrix3& r) {
+  return r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+         r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+}
+
+}  // namespace
+
+PairResult classify_pair(const Mesh& a, const Mesh& b) {
+  PairResult r;
+  const detail3d::SolidIntersection x = detail3d::intersect_solids(a, b);
+  r.intersection_volume = x.volume;
+  if (sgn(x.volume) > 0) {
+    r.relation = PairRelation::overlap;
+    if (!x.witness) throw Error(ErrorCode::internal, "overlap without a verified witness point");
+    r.witness = x.witness;
+  } else {
+    r.relation = x.surfaces_meet ? PairRelation::touching : PairRelation::separate;
+  }
+  return r;
+}
+
+std::optional<DropHit> drop_against(const Mesh& moving, const Mesh& obstacle, bool obstacle_is_complement,
+                                    const std::optional<Rational>& stop_at) {
+  const detail3d::MeshView a(moving), b(obstacle);
+  return detail3d::drop_time(a, b, obstacle_is_complement, stop_at);
+}
+
+Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
+  const unsigned jobs = std::max(1u, options.jobs);
+  const std::size_t n = scene.stones.size();
+  Certify3dReport rep;
+  rep.stones.resize(n);
+
+  // 1. Each distinct mesh file is checked once (part A's exact mesh check).
+  std::vector<MeshReport> mesh_reports(scene.meshes.size());
+  parallel_for(scene.meshes.size(), jobs, [&](std::size_t i) { mesh_reports[i] = check_mesh(scene.meshes[i]); });
+
+  // 2. Per stone: validity, exact volume, bbox, containment.
+  const bool mesh_container = scene.container_kind == Scene::ContainerKind::mesh;
+  parallel_for(n, jobs, [&](std::size_t i) {
+    const SceneStone& st = scene.stones[i];
+    StoneResult& s = rep.stones[i];
+    s.id = st.id;
+    const MeshReport& mr = mesh_reports[st.mesh_index];
+    s.rigid = st.pose.rigid;
+    s.volume = mesh_volume(st.placed);
+    s.bbox = bounding_box(st.placed);
+    // A linear map with det ≤ 0 turns a valid solid inside out or flat: not a valid placed solid.
+    s.mesh_valid = mr.valid && sgn(det(st.pose.rotation)) > 0;
+    if (!mr.valid) s.mesh_error = mr.error;
+    else if (!s.mesh_valid)
+      s.mesh_error = Error(ErrorCode::mesh_inward_orientation, "pose matrix has det <= 0", static_cast<long>(i));
+    if (!mesh_container) {
+      s.inside = scene.box.min.x <= s.bbox.min.x && s.bbox.max.x <= scene.box.max.x && scene.box.min.y <= s.bbox.min.y &&
+                 s.bbox.max.y <= scene.box.max.y && scene.box.min.z <= s.bbox.min.z && s.bbox.max.z <= scene.box.max.z;
+    } else if (s.mesh_valid) {
+      // Inside the closed container C ⟺ vol(S ∩ C) = vol(S) (exact corefinement, §containment).
+      s.inside = detail3d::intersect_solids(st.placed, scene.container_mesh).volume == s.volume;
+    }
+  });
+
+  // 3. Pairs whose closed bounding boxes meet (box broad phase), classified exactly.
+  std::vector<std::pair<std::size_t, std::size_t>> cand;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (boxes_meet(rep.stones[i].bbox, rep.stones[j].bbox)) cand.emplace_back(i, j);
+  rep.pairs.resize(cand.size());
+  parallel_for(cand.size(), jobs, [&](std::size_t k) {
+    const auto [i, j] = cand[k];
+    PairResult r;
+    if (rep.stones[i].mesh_valid && rep.stones[j].mesh_valid) r = classify_pair(scene.stones[i].placed, scene.stones[j].placed);
+    else r.relation = PairRelation::unchecked;
+    r.a = i, r.b = j;
+    rep.pairs[k] = std::move(r);
+  });
+  rep.pairs_checked = rep.pairs.size();
+  std::vector<std::optional<std::size_t>> overlapped_by(n);
+  for (const PairResult& p : rep.pairs)
+    if (p.relation == PairRelation::overlap) {
+      if (!overlapped_by[p.a]) overlapped_by[p.a] = p.b;
+      if (!overlapped_by[p.b]) overlapped_by[p.b] = p.a;
+    }
+
+  // 4. Drop distances (exact contact events, §drop).
+  std::vector<std::unique_ptr<detail3d::MeshView>> views(n);
+  parallel_for(n, jobs, [&](std::size_t i) {
+    if (rep.stones[i].mesh_valid) views[i] = std::make_unique<detail3d::MeshView>(scene.stones[i].placed);
+  });
+  std::unique_ptr<detail3d::MeshView> container_view;
+  if (mesh_container) container_view = std::make_unique<detail3d::MeshView>(scene.container_mesh);
+  parallel_for(n, jobs, [&](std::size_t i) {
+    StoneResult& s = rep.stones[i];
+    if (!s.mesh_valid) return;  // no drop for an invalid solid (reported null)
+    if (overlapped_by[i]) {
+      s.drop_distance = Rational(0), s.drop_event = DropEvent::overlap, s.drop_against = overlapped_by[i];
+      return;
+    }
+    std::optional<Rational> best;
+    if (!mesh_container) {
+      const Rational tf = s.bbox.min.z - scene.box.min.z;  // the floor z = box min z
+      best = sgn(tf) > 0 ? tf : Rational(0);
+      s.drop_event = DropEvent::floor;
+    } else if (!s.inside) {
+      s.drop_distance = Rational(0), s.drop_event = DropEvent::overlap, s.drop_against_container = true;
+      return;
+    } else if (auto h = detail3d::drop_time(*views[i], *container_view, true, std::nullopt)) {
+      best = h->t, s.drop_event = h->event, s.drop_against_container = true;
+    }
+    // Obstacles: valid stones whose xy boxes meet and that reach below the stone's top, nearest first.
+    std::vector<std::pair<Rational, std::size_t>> obstacles;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || !rep.stones[j].mesh_valid) continue;
+      const Box3 &a = s.bbox, &b = rep.stones[j].bbox;
+      if (!boxes_meet_xy(a, b) || b.min.z > a.max.z) continue;
+      obstacles.emplace_back(a.min.z - b.max.z, j);  // lower bound of any contact time
+    }
+    std::sort(obstacles.begin(), obstacles.end());
+    for (const auto& [lower, j] : obstacles) {
+      if (best && lower >= *best) break;  // cannot beat the current first contact (ties keep the earlier)
+      if (auto h = detail3d::drop_time(*views[i], *views[j], false, best)) {
+        if (!best || h->t < *best) {
+          best = h->t, s.drop_event = h->event, s.drop_against = j, s.drop_against_container = false;
+        }
+      }
+    }
+    s.drop_distance = best;
+    if (!best) s.drop_event = DropEvent::none;
+  });
+
+  // 5. Metrics (§metrics): floor = container min z; H = max z of all placed vertices − floor z.
+  Metrics& m = rep.metrics;
+  const Box3& cb = scene.box;
+  m.floor_area = (cb.max.x - cb.min.x) * (cb.max.y - cb.min.y);
+  m.container_volume = mesh_container ? mesh_volume(scene.container_mesh) : box_volume(cb);
+  m.volume_sum = 0, m.bbox_volume_sum = 0;
+  std::optional<Rational> top;
+  for (const StoneResult& s : rep.stones) {
+    m.volume_sum += s.volume;
+    m.bbox_volume_sum += box_volume(s.bbox);
+    if (!top || s.bbox.max.z > *top) top = s.bbox.max.z;
+  }
+  m.used_height = top ? Rational(*top - cb.min.z) : Rational(0);
+  if (sgn(m.used_height) > 0 && sgn(m.floor_area) > 0) {
+    m.rho_honest = m.volume_sum / (m.floor_area * m.used_height);
+    m.rho_bbox = m.bbox_volume_sum / (m.floor_area * m.used_height);
+  }
+  if (sgn(m.container_volume) != 0) m.rho_container = m.volume_sum / m.container_volume;
+
+  rep.feasible = true;
+  for (const StoneResult& s : rep.stones) rep.feasible = rep.feasible && s.mesh_valid && s.rigid && s.inside;
+  for (const PairResult& p : rep.pairs)
+    rep.feasible = rep.feasible && p.relation != PairRelation::overlap && p.relation != PairRelation::unchecked;
+  return rep;
+}
+
+namespace {
+
+OrderedJson id_json(const SceneStone& s) {
+  if (s.id_is_number) return OrderedJson::parse(s.id);
+  return OrderedJson(s.id);
+}
+OrderedJson opt_rational(const std::optional<Rational>& x) { return x ? to_json(*x) : OrderedJson(nullptr); }
+OrderedJson opt_double(const std::optional<Rational>& x) { return x ? OrderedJson(to_double(*x)) : OrderedJson(nullptr); }
+
+OrderedJson error_json(const Error& e) {
+  OrderedJson o = OrderedJson::object();
+  o["code"] = to_string(e.code());
+  o["message"] = e.message();
+  o["vertex"] = e.vertex() ? OrderedJson(*e.vertex()) : OrderedJson(nullptr);
+  return o;
+}
+
+}  // namespace
+
+OrderedJson to_json(const Certify3dReport& r, const Scene& scene) {
+  OrderedJson doc = OrderedJson::object();
+  doc["verdict"] = r.feasible ? "feasible" : "infeasible";
+  doc["numbers"] = to_string(scene.numbers);
+  OrderedJson c = OrderedJson::object();
+  if (scene.container_kind == Scene::ContainerKind::box) {
+    c["box"] = to_json(scene.box);
+  } else {
+    c["mesh"] = scene.container_text;
+    c["bbox"] = to_json(scene.box);
+  }
+  doc["container"] = c;
+  OrderedJson stones = OrderedJson::array();
+  for (std::size_t i = 0; i < r.stones.size(); ++i) {
+    const StoneResult& s = r.stones[i];
+    const SceneStone& st = scene.stones[i];
+    OrderedJson o = OrderedJson::object();
+    o["id"] = id_json(st);
+    o["valid"] = s.mesh_valid;
+    o["volume"] = to_json(s.volume);
+    o["volume_double"] = to_double(s.volume);
+    o["inside"] = s.inside;
+    o["drop_distance"] = s.mesh_valid ? opt_rational(s.drop_distance) : OrderedJson(nullptr);
+    o["drop_distance_double"] = s.mesh_valid ? opt_double(s.drop_distance) : OrderedJson(nullptr);
+    o["drop_event"] = s.mesh_valid ? OrderedJson(to_string(s.drop_event)) : OrderedJson(nullptr);
+    if (s.drop_against) o["drop_against"] = id_json(scene.stones[*s.drop_against]);
+    else if (s.drop_against_container) o["drop_against"] = "container";
+    else o["drop_against"] = nullptr;
+    o["rigid"] = s.rigid;
+    if (!s.rigid) {
+      OrderedJson d = OrderedJson::object();
+      d["status"] = "not_rigid";
+      d["orthonormality_deviation"] = to_json(st.pose.orthonormality_deviation);
+      d["orthonormality_deviation_double"] = to_double(st.pose.orthonormality_deviation);
+      d["det_minus_one"] = to_json(st.pose.det_minus_one);
+      d["det_minus_one_double"] = to_double(st.pose.det_minus_one);
+      o["pose"] = d;
+    }
+    o["mesh"] = st.mesh_text;
+    o["bbox"] = to_json(s.bbox);
+    if (s.mesh_error) o["error"] = error_json(*s.mesh_error);
+    stones.push_back(std::move(o));
+  }
+  doc["stones"] = std::move(stones);
+  OrderedJson pairs = OrderedJson::array();
+  for (const PairResult& p : r.pairs) {
+    OrderedJson o = OrderedJson::object();
+    o["stones"] = OrderedJson::array({id_json(scene.stones[p.a]), id_json(scene.stones[p.b])});
+    o["relation"] = to_string(p.relation);
+    o["intersection_volume"] = p.relation == PairRelation::unchecked ? OrderedJson(nullptr) : to_json(p.intersection_volume);
+    o["intersection_volume_double"] =
+        p.relation == PairRelation::unchecked ? OrderedJson(nullptr) : OrderedJson(to_double(p.intersection_volume));
+    o["witness"] = p.witness ? to_json(*p.witness) : OrderedJson(nullptr);
+    pairs.push_back(std::move(o));
+  }
+  doc["pairs"] = std::move(pairs);
+  const Metrics& m = r.metrics;
+  OrderedJson mj = OrderedJson::object();
+  mj["rho_honest"] = opt_rational(m.rho_honest);
+  mj["rho_honest_double"] = opt_double(m.rho_honest);
+  mj["rho_container"] = opt_rational(m.rho_container);
+  mj["rho_container_double"] = opt_double(m.rho_container);
+  mj["rho_bbox"] = opt_rational(m.rho_bbox);
+  mj["rho_bbox_double"] = opt_double(m.rho_bbox);
+  mj["used_height"] = to_json(m.used_height);
+  mj["used_height_double"] = to_double(m.used_height);
+  mj["floor_area"] = to_json(m.floor_area);
+  mj["container_volume"] = to_json(m.container_volume);
+  mj["volume_sum"] = to_json(m.volume_sum);
+  mj["bbox_volume_sum"] = to_json(m.bbox_volume_sum);
+  doc["metrics"] = std::move(mj);
+  std::size_t overlaps = 0, touching = 0, outside = 0, invalid = 0, not_rigid = 0;
+  for (const PairResult& p : r.pairs) overlaps += p.relation == PairRelation::overlap, touching += p.relation == PairRelation::touching;
+  for (const StoneResult& s : r.stones) outside += !s.inside, invalid += !s.mesh_valid, not_rigid += !s.rigid;
+  OrderedJson counts = OrderedJson::object();
+  counts["stones"] = r.stones.size();
+  counts["pairs_checked"] = r.pairs.size();
+  counts["overlapping_pairs"] = overlaps;
+  counts["touching_pairs"] = touching;
+  counts["outside"] = outside;
+  counts["invalid"] = invalid;
+  counts["not_rigid"] = not_rigid;
+  doc["counts"] = std::move(counts);
+  return doc;
+}
+
+std::string to_text(const Certify3dReport& r, const Scene& scene) {
+  std::ostringstream os;
+  os << "verdict: " << (r.feasible ? "feasible" : "infeasible") << "\n";
+  for (std::size_t i = 0; i < r.stones.size(); ++i) {
+    const StoneResult& s = r.stones[i];
+    os << "stone " << s.id << ": " << (s.mesh_valid ? "valid" : "INVALID") << (s.rigid ? "" : " NOT_RIGID")
+       << " volume=" << to_string(s.volume) << " (" << to_double(s.volume) << ") " << (s.inside ? "inside" : "OUTSIDE");
+    if (s.mesh_valid) {
+      os << " drop=" << (s.drop_distance ? to_string(*s.drop_distance) : std::string("inf")) << " ("
+         << to_string(s.drop_event);
+      if (s.drop_against) os << " " << scene.stones[*s.drop_against].id;
+      else if (s.drop_against_container) os << " container";
+      os << ")";
+    }
+    os << "\n";
+  }
+  for (const PairResult& p : r.pairs) {
+    os << "pair " << scene.stones[p.a].id << " " << scene.stones[p.b].id << ": " << to_string(p.relation);
+    if (p.relation == PairRelation::overlap) {
+      os << " volume=" << to_string(p.intersection_volume) << " (" << to_double(p.intersection_volume) << ") witness=("
+         << to_string(p.witness->x) << ", " << to_string(p.witness->y) << ", " << to_string(p.witness->z) << ")";
+    }
+    os << "\n";
+  }
+  const Metrics& m = r.metrics;
+  auto q = [](const std::optional<Rational>& x) {
+    return x ? to_string(*x) + " (" + std::to_string(to_double(*x)) + ")" : std::string("n/a");
+  };
+  os << "used_height: " << to_string(m.used_height) << " (" << to_double(m.used_height) << ")\n";
+  os << "rho_honest: " << q(m.rho_honest) << "\nrho_container: " << q(m.rho_container) << "\nrho_bbox: " << q(m.rho_bbox) << "\n";
+  return os.str();
+}
+
+}  // namespace packoracle

@@ -1,0 +1,202 @@
+// Scene documents and exact poses (issue #4, docs/certify3d.md §scene).
+#include "packoracle/scene3d.hpp"
+
+#include <filesystem>
+#include <map>
+
+#include "packoracle/error.hpp"
+#include "packoracle/mesh_check.hpp"
+
+namespace packoracle {
+
+Matrix3 quaternion_matrix(const std::array<Rational, 4>& q) {
+  const Rational &w = q[0], &x = q[1], &y = q[2], &z = q[3];
+  const Rational n = w * w + x * x + y * y + z * z;  // |q|², exact; R = M(q)/|q|² is exactly orthonormal
+  if (n == 0) throw Error(ErrorCode::invalid_argument, "pose.quaternion is zero");
+  Matrix3 m;
+  m[0] = {Rational(w * w + x * x - y * y - z * z), Rational(2 * (x * y - w * z)), Rational(2 * (x * z + w * y))};
+  m[1] = {Rational(2 * (x * y + w * z)), Rational(w * w - x * x + y * y - z * z), Rational(2 * (y * z - w * x))};
+  m[2] = {Rational(2 * (x * z - w * y)), Rational(2 * (y * z + w * x)), Rational(w * w - x * x - y * y + z * z)};
+  for (auto& row : m)
+    for (auto& e : row) e /= n;
+  return m;
+}
+
+void assess_rigidity(Pose& pose) {
+  const Matrix3& r = pose.rotation;
+  Rational dev = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      Rational g = r[0][i] * r[0][j] + r[1][i] * r[1][j] + r[2][i] * r[2][j];  // (RᵀR)_ij
+      if (i == j) g -= 1;
+      Rational a = abs(g);
+      if (a > dev) dev = a;
+    }
+  const Rational det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+                       r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+  pose.orthonormality_deviation = dev;
+  pose.det_minus_one = det - 1;
+  pose.rigid = dev == 0 && det == 1;
+}
+
+Point3 apply(const Pose& pose, const Point3& v) {
+  const Matrix3& r = pose.rotation;
+  return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z + pose.translation.x,
+          r[1][0] * v.x + r[1][1] * v.y + r[1][2] * v.z + pose.translation.y,
+          r[2][0] * v.x + r[2][1] * v.y + r[2][2] * v.z + pose.translation.z};
+}
+
+Mesh posed(const Mesh& m, const Pose& pose) {
+  Mesh out;
+  out.faces = m.faces;
+  out.vertices.reserve(m.vertices.size());
+  if (pose.kind == Pose::Kind::identity) {
+    for (const Point3& v : m.vertices)
+      out.vertices.push_back({v.x + pose.translation.x, v.y + pose.translation.y, v.z + pose.translation.z});
+  } else {
+    for (const Point3& v : m.vertices) out.vertices.push_back(apply(pose, v));
+  }
+  return out;
+}
+
+namespace {
+
+Point3 read_point3(const Json& v, NumberModel model, const std::string& where) {
+  if (!v.is_array() || v.size() != 3) throw Error(ErrorCode::wrong_type, where + " must be [x, y, z]");
+  return {read_number(v[0], model, where + "[0]"), read_number(v[1], model, where + "[1]"),
+          read_number(v[2], model, where + "[2]")};
+}
+
+Pose read_pose(const Json& v, NumberModel model, const std::string& where) {
+  check_keys(v, {"quaternion", "matrix", "translation"}, where);
+  Pose pose;
+  for (auto& row : pose.rotation)
+    for (auto& e : row) e = 0;
+  for (int i = 0; i < 3; ++i) pose.rotation[i][i] = 1;
+  pose.translation = {0, 0, 0};
+  const bool has_q = v.contains("quaternion"), has_m = v.contains("matrix");
+  if (has_q && has_m) throw Error(ErrorCode::invalid_argument, where + ": give either quaternion or matrix, not both");
+  if (has_q) {
+    const Json& q = v["quaternion"];
+    if (!q.is_array() || q.size() != 4) throw Error(ErrorCode::wrong_type, where + ".quaternion must be [w, x, y, z]");
+    for (int i = 0; i < 4; ++i)
+      pose.quaternion[i] = read_number(q[i], model, where + ".quaternion[" + std::to_string(i) + "]");
+    pose.kind = Pose::Kind::quaternion;
+    try {
+      pose.rotation = quaternion_matrix(pose.quaternion);
+    } catch (const Error& e) {
+      throw Error(e.code(), where + ": " + e.message());
+    }
+  } else if (has_m) {
+    const Json& m = v["matrix"];
+    if (!m.is_array() || m.size() != 3) throw Error(ErrorCode::wrong_type, where + ".matrix must be 3 rows of 3 numbers");
+    for (int i = 0; i < 3; ++i) {
+      if (!m[i].is_array() || m[i].size() != 3)
+        throw Error(ErrorCode::wrong_type, where + ".matrix must be 3 rows of 3 numbers");
+      for (int j = 0; j < 3; ++j)
+        pose.rotation[i][j] =
+            read_number(m[i][j], model, where + ".matrix[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+    }
+    pose.kind = Pose::Kind::matrix;
+  }
+  if (v.contains("translation")) pose.translation = read_point3(v["translation"], model, where + ".translation");
+  assess_rigidity(pose);
+  return pose;
+}
+
+std::string resolve(const std::string& base_dir, const std::string& p) {
+  std::filesystem::path path(p);
+  if (path.is_absolute() || base_dir.empty()) return path.lexically_normal().string();
+  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+const std::string& read_string(const Json& v, const std::string& where) {
+  if (!v.is_string()) throw Error(ErrorCode::wrong_type, where + " must be a string");
+  return v.get_ref<const std::string&>();
+}
+
+}  // namespace
+
+Scene read_scene_json(const Json& doc, const std::string& base_dir, NumberModel model) {
+  Scene s;
+  s.numbers = model;
+  check_keys(doc, {"container", "stones"}, "scene");
+  const Json& c = require(doc, "container", "scene");
+  check_keys(c, {"box", "mesh"}, "scene.container");
+  if (c.contains("box") == c.contains("mesh"))
+    throw Error(ErrorCode::invalid_argument, "scene.container: give exactly one of box, mesh");
+  if (c.contains("box")) {
+    const Json& b = c["box"];
+    check_keys(b, {"min", "max"}, "scene.container.box");
+    s.box.min = read_point3(require(b, "min", "scene.container.box"), model, "scene.container.box.min");
+    s.box.max = read_point3(require(b, "max", "scene.container.box"), model, "scene.container.box.max");
+    if (!(s.box.min.x < s.box.max.x && s.box.min.y < s.box.max.y && s.box.min.z < s.box.max.z))
+      throw Error(ErrorCode::invalid_argument, "scene.container.box: min must be < max in x, y and z");
+    s.container_kind = Scene::ContainerKind::box;
+  } else {
+    s.container_kind = Scene::ContainerKind::mesh;
+    s.container_text = read_string(c["mesh"], "scene.container.mesh");
+    s.container_path = resolve(base_dir, s.container_text);
+    s.container_mesh = read_mesh(s.container_path, model);
+    const MeshReport rep = check_mesh(s.container_mesh);
+    if (!rep.valid) {
+      const Error& e = *rep.error;
+      throw Error(e.code(), "container mesh '" + s.container_path + "': " + e.message(), std::nullopt, e.vertex());
+    }
+    s.box = bounding_box(s.container_mesh);
+  }
+  const Json& stones = require(doc, "stones", "scene");
+  if (!stones.is_array()) throw Error(ErrorCode::wrong_type, "scene.stones must be an array");
+  std::map<std::string, std::size_t> mesh_index;
+  std::map<std::string, long> seen_ids;
+  for (std::size_t i = 0; i < stones.size(); ++i) {
+    const long item = static_cast<long>(i);
+    const std::string where = "scene.stones[" + std::to_string(i) + "]";
+    try {
+      const Json& st = stones[i];
+      check_keys(st, {"id", "mesh", "pose"}, where);
+      SceneStone stone;
+      const Json& id = require(st, "id", where);
+      if (id.is_string()) {
+        stone.id = id.get<std::string>();
+      } else if (id.is_number_integer()) {
+        stone.id = id.is_number_unsigned() ? std::to_string(id.get<std::uint64_t>()) : std::to_string(id.get<std::int64_t>());
+        stone.id_is_number = true;
+      } else {
+        throw Error(ErrorCode::wrong_type, where + ".id must be a string or an integer");
+      }
+      if (!seen_ids.emplace(stone.id, item).second)
+        throw Error(ErrorCode::invalid_argument, where + ": duplicate id '" + stone.id + "'");
+      stone.mesh_text = read_string(require(st, "mesh", where), where + ".mesh");
+      stone.mesh_path = resolve(base_dir, stone.mesh_text);
+      auto it = mesh_index.find(stone.mesh_path);
+      if (it == mesh_index.end()) {
+        it = mesh_index.emplace(stone.mesh_path, s.meshes.size()).first;
+        s.mesh_paths.push_back(stone.mesh_path);
+        s.meshes.push_back(read_mesh(stone.mesh_path, model));  // each distinct file once
+      }
+      stone.mesh_index = it->second;
+      if (st.contains("pose")) stone.pose = read_pose(st["pose"], model, where + ".pose");
+      else {
+        for (auto& row : stone.pose.rotation)
+          for (auto& e : row) e = 0;
+        for (int k = 0; k < 3; ++k) stone.pose.rotation[k][k] = 1;
+        stone.pose.translation = {0, 0, 0};
+      }
+      stone.placed = posed(s.meshes[stone.mesh_index], stone.pose);
+      s.stones.push_back(std::move(stone));
+    } catch (const Error& e) {
+      throw e.with_item(item);
+    }
+  }
+  return s;
+}
+
+Scene read_scene(const std::string& scene_path, NumberModel model) {
+  const Json doc = read_json_file(scene_path);
+  std::string base;
+  if (scene_path != "-") base = std::filesystem::path(scene_path).parent_path().string();
+  return read_scene_json(doc, base, model);
+}
+
+}  // namespace packoracle

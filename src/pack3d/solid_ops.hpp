@@ -1,0 +1,47 @@
+// Private: the exact CGAL 3D operations certify3d needs, implemented in solid_ops_cgal.cpp (the only
+// CGAL TU of src/pack3d). Number model: exact (CGAL Epeck, FT = mpq_class); inputs and outputs are
+// exact Rational points. No CGAL type leaks through this header.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "packoracle/mesh.hpp"
+
+namespace packoracle::detail3d {
+
+// Point-in-closed-solid classifier (CGAL Side_of_triangle_mesh over Epeck: exact ray parity).
+class ExactSolid {
+ public:
+  explicit ExactSolid(const Mesh& m);
+  ~ExactSolid();
+  ExactSolid(ExactSolid&&) noexcept;
+  ExactSolid& operator=(ExactSolid&&) noexcept;
+  // +1 strictly inside, 0 on the surface, −1 strictly outside.
+  int side(const Point3& p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct SolidIntersection {
+  bool surfaces_meet = false;   // the two closed surfaces share at least one point
+  Rational volume;              // exact volume of A ∩ B
+  std::optional<Point3> witness;  // strictly inside A and B, verified exactly (iff volume > 0)
+};
+
+// Exact A ∩ B for two closed, outward, self-intersection-free triangle meshes.
+// Method (docs/certify3d.md §pairs): Epeck do_intersect; if the surfaces meet, corefine copies
+// and sum the signed tetrahedra of the faces of A inside B, faces of B inside A, and coplanar
+// faces of A whose coplanar partner in B has the same orientation (each patch classified exactly).
+SolidIntersection intersect_solids(const Mesh& a, const Mesh& b);
+
+// Second, independent exact method (for cross-checks in tests): CGAL's
+// corefine_and_compute_intersection on Epeck, then the exact signed volume of the output mesh.
+// nullopt when CGAL cannot build the output as a 2-manifold (e.g. A ∩ B pinched along an edge).
+std::optional<Rational> intersection_volume_boolean(const Mesh& a, const Mesh& b);
+
+// Exact surface–surface intersection test only (closed triangles; touching counts).
+bool surfaces_intersect(const Mesh& a, const Mesh& b);
+
+}  // namespace packoracle::detail3d

@@ -1,0 +1,257 @@
+// The only CGAL TU of src/pack3d (issue #4): exact point-in-solid, surface intersection and the
+// exact volume + witness of A ∩ B by corefinement over Epeck (FT = mpq_class with GMPXX).
+// docs/certify3d.md §pairs explains why the patch classification below gives vol(A ∩ B) exactly.
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/intersection.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <vector>
+
+#include "packoracle/error.hpp"
+#include "src/pack3d/solid_ops.hpp"
+
+namespace packoracle::detail3d {
+namespace {
+
+using K = CGAL::Epeck;
+using P3 = K::Point_3;
+using SM = CGAL::Surface_mesh<P3>;
+using VI = SM::Vertex_index;
+using FI = SM::Face_index;
+using EI = SM::Edge_index;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Side = CGAL::Side_of_triangle_mesh<SM, K>;
+
+P3 to_cgal(const Point3& p) { return P3(K::FT(p.x), K::FT(p.y), K::FT(p.z)); }
+
+SM to_sm(const Mesh& m) {
+  SM sm;
+  std::vector<VI> vs;
+  vs.reserve(m.vertices.size());
+  for (const Point3& p : m.vertices) vs.push_back(sm.add_vertex(to_cgal(p)));
+  for (const auto& f : m.faces) {
+    if (sm.add_face(vs[f[0]], vs[f[1]], vs[f[2]]) == SM::null_face())
+      throw Error(ErrorCode::mesh_non_manifold, "mesh cannot be represented as a halfedge surface");
+  }
+  return sm;
+}
+
+using Exact3 = std::array<Rational, 3>;
+
+Exact3 exact_of(const P3& p) { return {CGAL::exact(p.x()), CGAL::exact(p.y()), CGAL::exact(p.z())}; }
+
+std::array<VI, 3> face_vertices(const SM& sm, FI f) {
+  auto h = sm.halfedge(f);
+  return {sm.target(h), sm.target(sm.next(h)), sm.target(sm.next(sm.next(h)))};
+}
+
+// det(a, b, c) = 6 × signed volume of the tetrahedron (0, a, b, c).
+Rational det3(const Exact3& a, const Exact3& b, const Exact3& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+struct Patches {
+  std::vector<int> patch_of;  // per face index
+  std::vector<FI> representative;
+};
+
+// Faces joined across edges that are not on the intersection curve (ecm = false).
+Patches patches(const SM& sm, const SM::Property_map<EI, bool>& ecm) {
+  Patches p;
+  p.patch_of.assign(sm.number_of_faces() + sm.number_of_removed_faces(), -1);
+  std::vector<FI> stack;
+  for (FI f : sm.faces()) {
+    if (p.patch_of[f] != -1) continue;
+    const int id = static_cast<int>(p.representative.size());
+    p.representative.push_back(f);
+    p.patch_of[f] = id;
+    stack.push_back(f);
+    while (!stack.empty()) {
+      FI g = stack.back();
+      stack.pop_back();
+      for (auto h : CGAL::halfedges_around_face(sm.halfedge(g), sm)) {
+        if (ecm[sm.edge(h)]) continue;
+        FI n = sm.face(sm.opposite(h));
+        if (n == SM::null_face() || p.patch_of[n] != -1) continue;
+        p.patch_of[n] = id;
+        stack.push_back(n);
+      }
+    }
+  }
+  return p;
+}
+
+P3 centroid_of(const SM& sm, FI f) {
+  auto v = face_vertices(sm, f);
+  return CGAL::centroid(sm.point(v[0]), sm.point(v[1]), sm.point(v[2]));
+}
+
+K::Vector_3 normal_of(const SM& sm, FI f) {
+  auto v = face_vertices(sm, f);
+  return CGAL::cross_product(sm.point(v[1]) - sm.point(v[0]), sm.point(v[2]) - sm.point(v[0]));
+}
+
+// For a face fa of `a` lying on the surface of `b` (its centroid c is on ∂b): +1 if the face of b
+// through c that is coplanar with fa has the same orientation, −1 if opposite (exact).
+int coplanar_orientation(const SM& a, FI fa, const P3& c, const SM& b, const std::vector<CGAL::Bbox_3>& bboxes) {
+  auto va = face_vertices(a, fa);
+  const CGAL::Bbox_3 cb = c.bbox();
+  const K::Vector_3 na = normal_of(a, fa);
+  for (FI fb : b.faces()) {
+    if (!CGAL::do_overlap(bboxes[fb], cb)) continue;
+    auto vb = face_vertices(b, fb);
+    const P3 &p = b.point(vb[0]), &q = b.point(vb[1]), &r = b.point(vb[2]);
+    if (!K::Triangle_3(p, q, r).has_on(c)) continue;
+    if (CGAL::orientation(p, q, r, a.point(va[0])) != CGAL::COPLANAR ||
+        CGAL::orientation(p, q, r, a.point(va[1])) != CGAL::COPLANAR ||
+        CGAL::orientation(p, q, r, a.point(va[2])) != CGAL::COPLANAR)
+      continue;
+    return CGAL::sign(na * normal_of(b, fb)) == CGAL::POSITIVE ? 1 : -1;
+  }
+  throw Error(ErrorCode::internal, "corefinement: a boundary patch has no coplanar partner face");
+}
+
+// A point strictly inside both solids near the face f (outward normal n with respect to A ∩ B):
+// c − δ·n for δ = δ0, δ0/2, ... verified exactly by both classifiers.
+std::optional<Point3> witness_near(const SM& sm, FI f, const Side& in_a, const Side& in_b) {
+  auto v = face_vertices(sm, f);
+  const Exact3 p0 = exact_of(sm.point(v[0])), p1 = exact_of(sm.point(v[1])), p2 = exact_of(sm.point(v[2]));
+  Exact3 c, n;
+  Rational ext = 0, nmax = 0;
+  for (int i = 0; i < 3; ++i) c[i] = (p0[i] + p1[i] + p2[i]) / 3;
+  const Exact3 u{p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]}, w{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+  n = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+  for (int i = 0; i < 3; ++i) {
+    const Rational au = abs(u[i]), aw = abs(w[i]), an = abs(n[i]);
+    if (au > ext) ext = au;
+    if (aw > ext) ext = aw;
+    if (an > nmax) nmax = an;
+  }
+  if (nmax == 0) return std::nullopt;
+  Rational delta = ext / (4 * nmax);
+  for (int k = 0; k < 80; ++k, delta /= 2) {
+    const Point3 p{c[0] - delta * n[0], c[1] - delta * n[1], c[2] - delta * n[2]};
+    const P3 q = to_cgal(p);
+    if (in_a(q) == CGAL::ON_BOUNDED_SIDE && in_b(q) == CGAL::ON_BOUNDED_SIDE) return p;
+  }
+  return std::nullopt;
+}
+
+Rational signed_volume(const SM& sm) {
+  Rational v = 0;
+  for (FI f : sm.faces()) {
+    auto fv = face_vertices(sm, f);
+    v += det3(exact_of(sm.point(fv[0])), exact_of(sm.point(fv[1])), exact_of(sm.point(fv[2])));
+  }
+  return v / 6;
+}
+
+}  // namespace
+
+struct ExactSolid::Impl {
+  SM sm;
+  std::unique_ptr<Side> side;
+};
+
+ExactSolid::ExactSolid(const Mesh& m) : impl_(std::make_unique<Impl>()) {
+  impl_->sm = to_sm(m);
+  impl_->side = std::make_unique<Side>(impl_->sm);
+}
+ExactSolid::~ExactSolid() = default;
+ExactSolid::ExactSolid(ExactSolid&&) noexcept = default;
+ExactSolid& ExactSolid::operator=(ExactSolid&&) noexcept = default;
+
+int ExactSolid::side(const Point3& p) const {
+  switch ((*impl_->side)(to_cgal(p))) {
+    case CGAL::ON_BOUNDED_SIDE: return 1;
+    case CGAL::ON_BOUNDARY: return 0;
+    default: return -1;
+  }
+}
+
+bool surfaces_intersect(const Mesh& a, const Mesh& b) {
+  SM A = to_sm(a), B = to_sm(b);
+  return PMP::do_intersect(A, B);
+}
+
+SolidIntersection intersect_solids(const Mesh& a, const Mesh& b) {
+  SolidIntersection r;
+  SM A = to_sm(a), B = to_sm(b);
+  if (!PMP::do_intersect(A, B)) {
+    // Disjoint surfaces: either nested (one solid strictly inside the other) or separate.
+    Side in_a(A), in_b(B);
+    const SM* inner = nullptr;
+    if (!A.is_empty() && in_b(A.point(*A.vertices().begin())) == CGAL::ON_BOUNDED_SIDE) inner = &A;
+    else if (!B.is_empty() && in_a(B.point(*B.vertices().begin())) == CGAL::ON_BOUNDED_SIDE) inner = &B;
+    if (inner) {
+      r.volume = signed_volume(*inner);
+      for (FI f : inner->faces()) {
+        r.witness = witness_near(*inner, f, in_a, in_b);
+        if (r.witness) break;
+      }
+    }
+    return r;
+  }
+  r.surfaces_meet = true;
+  auto ecm_a = A.add_property_map<EI, bool>("e:constrained", false).first;
+  auto ecm_b = B.add_property_map<EI, bool>("e:constrained", false).first;
+  try {
+    PMP::corefine(A, B, CGAL::parameters::edge_is_constrained_map(ecm_a),
+                  CGAL::parameters::edge_is_constrained_map(ecm_b));
+  } catch (const std::exception& e) {
+    throw Error(ErrorCode::internal, std::string("corefinement failed: ") + e.what());
+  }
+  Side in_a(A), in_b(B);
+  std::vector<CGAL::Bbox_3> bb_b(B.number_of_faces() + B.number_of_removed_faces());
+  for (FI f : B.faces()) {
+    auto v = face_vertices(B, f);
+    bb_b[f] = B.point(v[0]).bbox() + B.point(v[1]).bbox() + B.point(v[2]).bbox();
+  }
+  // Each patch lies entirely inside, outside or on the other surface: classify its representative.
+  const Patches pa = patches(A, ecm_a), pb = patches(B, ecm_b);
+  std::vector<char> take_a(pa.representative.size(), 0), take_b(pb.representative.size(), 0);
+  for (std::size_t i = 0; i < pa.representative.size(); ++i) {
+    const FI f = pa.representative[i];
+    const P3 c = centroid_of(A, f);
+    const auto s = in_b(c);
+    if (s == CGAL::ON_BOUNDED_SIDE) take_a[i] = 1;
+    else if (s == CGAL::ON_BOUNDARY) take_a[i] = coplanar_orientation(A, f, c, B, bb_b) > 0 ? 1 : 0;
+  }
+  for (std::size_t i = 0; i < pb.representative.size(); ++i) {
+    const P3 c = centroid_of(B, pb.representative[i]);
+    take_b[i] = in_a(c) == CGAL::ON_BOUNDED_SIDE ? 1 : 0;  // coplanar faces are counted from A only
+  }
+  Rational v6 = 0;
+  std::vector<std::pair<const SM*, FI>> boundary;  // faces of ∂(A ∩ B), for the witness
+  for (FI f : A.faces()) {
+    if (!take_a[pa.patch_of[f]]) continue;
+    auto fv = face_vertices(A, f);
+    v6 += det3(exact_of(A.point(fv[0])), exact_of(A.point(fv[1])), exact_of(A.point(fv[2])));
+    if (boundary.size() < 64) boundary.push_back({&A, f});
+  }
+  for (FI f : B.faces()) {
+    if (!take_b[pb.patch_of[f]]) continue;
+    auto fv = face_vertices(B, f);
+    v6 += det3(exact_of(B.point(fv[0])), exact_of(B.point(fv[1])), exact_of(B.point(fv[2])));
+    if (boundary.size() < 128) boundary.push_back({&B, f});
+  }
+  r.volume = v6 / 6;
+  if (r.volume > 0) {
+    for (const auto& [sm, f] : boundary) {
+      r.witness = witness_near(*sm, f, in_a, in_b);
+      if (r.witness) break;
+    }
+  }
+  return r;
+}
+
+std::optional<Rational> intersection_volume_boolean(const Mesh& a, const Mesh& b) {
+  SM A = to_sm(a), B = to_sm(b), out;
+  if (!PMP::corefine_and_compute_intersection(A, B, out)) return std::nullopt;
+  return signed_volume(out);
+}
+
+}  // namespace packoracle::detail3d

@@ -1,0 +1,376 @@
+// certify3d: pair relations, exact intersection volumes, witnesses, drop distances, metrics
+// (issue #4 part B; docs/certify3d.md).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "packoracle/certify3d.hpp"
+#include "packoracle/mesh_check.hpp"
+#include "packoracle/scene3d.hpp"
+#include "src/pack3d/solid_ops.hpp"
+#include "tests/test_support.hpp"
+
+using namespace packoracle;
+using packoracle::test::data_root;
+using packoracle::test::fixture;
+using packoracle::test::Q;
+
+namespace {
+Certify3dReport run(const std::string& name, unsigned jobs = 1) {
+  return certify3d(read_scene(fixture("scene3d/" + name)), Certify3dOptions{jobs});
+}
+Mesh shifted(const Mesh& m, const Rational& dx, const Rational& dy, const Rational& dz) {
+  Mesh out = m;
+  for (Point3& v : out.vertices) v.x += dx, v.y += dy, v.z += dz;
+  return out;
+}
+bool strictly_inside_both(const Point3& p, const Mesh& a, const Mesh& b) {
+  return detail3d::ExactSolid(a).side(p) > 0 && detail3d::ExactSolid(b).side(p) > 0;
+}
+}  // namespace
+
+TEST_CASE("certify3d: two unit cubes face to face are touching, not overlapping", "[certify3d]") {
+  const Certify3dReport r = run("touching.json");
+  CHECK(r.feasible);
+  REQUIRE(r.pairs.size() == 1);
+  CHECK(r.pairs[0].relation == PairRelation::touching);
+  CHECK(r.pairs[0].intersection_volume == 0);
+  CHECK_FALSE(r.pairs[0].witness);
+  for (const StoneResult& s : r.stones) {
+    CHECK(s.mesh_valid);
+    CHECK(s.inside);
+    CHECK(to_string(s.volume) == "1");
+    REQUIRE(s.drop_distance);
+    CHECK(*s.drop_distance == 0);
+    CHECK(s.drop_event == DropEvent::floor);  // resting on the floor
+  }
+  CHECK(to_string(*r.metrics.rho_honest) == "1");
+  CHECK(to_string(*r.metrics.rho_container) == "1");
+}
+
+TEST_CASE("certify3d: cubes overlapping by 1/3 — exact volume and witness", "[certify3d]") {
+  const Scene s = read_scene(fixture("scene3d/overlap.json"));
+  const Certify3dReport r = certify3d(s);
+  CHECK_FALSE(r.feasible);
+  REQUIRE(r.pairs.size() == 1);
+  const PairResult& p = r.pairs[0];
+  CHECK(p.relation == PairRelation::overlap);
+  CHECK(to_string(p.intersection_volume) == "1/3");
+  REQUIRE(p.witness);
+  // strictly inside [2/3,1] x [0,1] x [0,1], checked by plain comparisons (independent of CGAL)
+  CHECK(p.witness->x > Q("2/3"));
+  CHECK(p.witness->x < 1);
+  CHECK(p.witness->y > 0);
+  CHECK(p.witness->y < 1);
+  CHECK(p.witness->z > 0);
+  CHECK(p.witness->z < 1);
+  CHECK(strictly_inside_both(*p.witness, s.stones[0].placed, s.stones[1].placed));
+  CHECK(r.stones[0].drop_event == DropEvent::overlap);
+  CHECK(*r.stones[0].drop_distance == 0);
+  // the other order and other shifts: vol = 1 − shift (cross-check of the corefinement path)
+  const Mesh& cube = s.stones[0].placed;
+  for (const char* sh : {"1/7", "1/2", "99/100", "0"}) {
+    const PairResult q = classify_pair(shifted(cube, Q(sh), 0, 0), cube);
+    CHECK(q.intersection_volume == 1 - Q(sh));
+    CHECK(q.relation == PairRelation::overlap);
+    REQUIRE(q.witness);
+    CHECK(strictly_inside_both(*q.witness, cube, shifted(cube, Q(sh), 0, 0)));
+  }
+  // diagonal shift (1/3, 1/4, 1/5): (2/3)(3/4)(4/5) = 2/5
+  CHECK(classify_pair(cube, shifted(cube, Q("1/3"), Q("1/4"), Q("1/5"))).intersection_volume == Q("2/5"));
+  // corner and edge contact: touching; a gap: separate
+  CHECK(classify_pair(cube, shifted(cube, 1, 1, 1)).relation == PairRelation::touching);
+  CHECK(classify_pair(cube, shifted(cube, 1, 1, 0)).relation == PairRelation::touching);
+  CHECK(classify_pair(cube, shifted(cube, Q("1/2"), Q("1/2"), 1)).relation == PairRelation::touching);
+  CHECK(classify_pair(cube, shifted(cube, Q("1001/1000"), 0, 0)).relation == PairRelation::separate);
+}
+
+TEST_CASE("certify3d: cube against itself rotated by atan(3/4) about its axis — octagon prism 5/6", "[certify3d]") {
+  // q = (3,0,0,1): cos = 4/5, sin = 3/5 about z, centred at (1/2,1/2,0). Each square side is cut as
+  // a + c + b = 1 with b = 3a/4, c = 5a/4 → a = 1/3, b = 1/4: area 1 − 4·(1/24) = 5/6.
+  const Mesh cube = read_mesh(fixture("scene3d/cube.off"));
+  Pose p;
+  p.kind = Pose::Kind::quaternion;
+  p.rotation = quaternion_matrix({Q("3"), Q("0"), Q("0"), Q("1")});
+  const Rational h = Q("1/2");
+  p.translation = {h - (p.rotation[0][0] * h + p.rotation[0][1] * h), h - (p.rotation[1][0] * h + p.rotation[1][1] * h), 0};
+  assess_rigidity(p);
+  REQUIRE(p.rigid);
+  const Mesh rot = posed(cube, p);
+  const PairResult r = classify_pair(cube, rot);
+  CHECK(r.relation == PairRelation::overlap);
+  CHECK(to_string(r.intersection_volume) == "5/6");
+  CHECK(to_string(classify_pair(rot, cube).intersection_volume) == "5/6");
+  const auto boolean = detail3d::intersection_volume_boolean(cube, rot);
+  REQUIRE(boolean);
+  CHECK(to_string(*boolean) == "5/6");
+  REQUIRE(r.witness);
+  CHECK(strictly_inside_both(*r.witness, cube, rot));
+  // lifted by 3 and dropped: it lands on the cube's top face (coplanar contact), t = 2
+  const auto d = drop_against(shifted(rot, 0, 0, 3), cube);
+  REQUIRE(d);
+  CHECK(to_string(d->t) == "2");
+}
+
+TEST_CASE("certify3d: a cube nested in a bigger solid overlaps by its own volume", "[certify3d]") {
+  const Mesh big = read_mesh(fixture("scene3d/container_cube.off"));
+  const Mesh cube = read_mesh(fixture("scene3d/cube.off"));
+  const PairResult p = classify_pair(cube, big);
+  CHECK(p.relation == PairRelation::overlap);
+  CHECK(p.intersection_volume == 1);
+  REQUIRE(p.witness);
+  CHECK(strictly_inside_both(*p.witness, cube, big));
+}
+
+TEST_CASE("certify3d: edge-edge first contact of two tetrahedra", "[certify3d]") {
+  const Scene s = read_scene(fixture("scene3d/tetra_edge.json"));
+  const Certify3dReport r = certify3d(s);
+  CHECK(r.feasible);
+  CHECK(r.pairs.empty());  // boxes 1/7 apart in z
+  CHECK(to_string(r.stones[0].volume) == "2/3");
+  CHECK(*r.stones[0].drop_distance == 0);
+  CHECK(r.stones[0].drop_event == DropEvent::floor);
+  REQUIRE(r.stones[1].drop_distance);
+  CHECK(to_string(*r.stones[1].drop_distance) == "1/7");
+  CHECK(r.stones[1].drop_event == DropEvent::edge_edge);
+  CHECK(r.stones[1].drop_against == std::size_t(0));
+  // cross-check with the corefinement classifier: touching at 1/7, overlapping just after
+  const Mesh& lo = s.stones[0].placed;
+  const Mesh& hi = s.stones[1].placed;
+  CHECK(classify_pair(shifted(hi, 0, 0, -Q("1/7")), lo).relation == PairRelation::touching);
+  CHECK(classify_pair(shifted(hi, 0, 0, -Q("1/7") - Q("1/1000000")), lo).relation == PairRelation::overlap);
+  CHECK(classify_pair(shifted(hi, 0, 0, -Q("1/7") + Q("1/1000000")), lo).relation == PairRelation::separate);
+  // metrics: H = 15/7, floor 4, Σvol 4/3, Σbbox 8, container 12
+  CHECK(to_string(r.metrics.used_height) == "15/7");
+  CHECK(to_string(*r.metrics.rho_honest) == "7/45");
+  CHECK(to_string(*r.metrics.rho_bbox) == "14/15");
+  CHECK(to_string(*r.metrics.rho_container) == "1/9");
+}
+
+TEST_CASE("certify3d: stacking, sliding contacts and the floor", "[certify3d]") {
+  const Certify3dReport r = run("stack.json");
+  CHECK(r.feasible);
+  REQUIRE(r.stones.size() == 4);
+  CHECK(*r.stones[0].drop_distance == 0);  // base rests on the floor
+  CHECK(r.stones[0].drop_event == DropEvent::floor);
+  CHECK(to_string(*r.stones[1].drop_distance) == "3/2");  // top lands on base (coplanar faces)
+  CHECK(r.stones[1].drop_event == DropEvent::vertex_face);
+  CHECK(r.stones[1].drop_against == std::size_t(0));
+  // the slider touches base and far sideways: those contacts do not stop it
+  CHECK(to_string(*r.stones[2].drop_distance) == "1/2");
+  CHECK(r.stones[2].drop_event == DropEvent::floor);
+  CHECK(to_string(*r.stones[3].drop_distance) == "1/4");
+  CHECK(r.stones[3].drop_event == DropEvent::floor);
+  REQUIRE(r.pairs.size() == 2);  // base–slider, slider–far
+  for (const PairResult& p : r.pairs) CHECK(p.relation == PairRelation::touching);
+  CHECK(to_string(*r.metrics.rho_honest) == "8/21");
+  CHECK(to_string(*r.metrics.rho_bbox) == "8/21");
+  CHECK(to_string(*r.metrics.rho_container) == "1/3");
+}
+
+TEST_CASE("certify3d: rotated by an exact quaternion, resting on a vertex", "[certify3d]") {
+  const Certify3dReport r = run("quaternion.json");
+  CHECK(r.feasible);
+  CHECK(to_string(r.stones[0].volume) == "1");
+  CHECK(*r.stones[0].drop_distance == 0);
+  CHECK(r.stones[0].drop_event == DropEvent::floor);
+}
+
+TEST_CASE("certify3d: not_rigid matrix pose makes the verdict infeasible", "[certify3d]") {
+  const Certify3dReport r = run("not_rigid.json");
+  CHECK_FALSE(r.feasible);
+  CHECK(r.stones[0].mesh_valid);
+  CHECK_FALSE(r.stones[0].rigid);
+  CHECK(r.stones[0].inside);
+  const Rational c = Q("0.8660254");
+  CHECK(r.stones[0].volume == c * c + Q("1/4"));
+}
+
+TEST_CASE("certify3d: mesh container — containment with wall contact and drop to its floor", "[certify3d]") {
+  const Certify3dReport r = run("mesh_container.json");
+  CHECK_FALSE(r.feasible);
+  CHECK(r.stones[0].inside);  // touches two walls
+  CHECK_FALSE(r.stones[1].inside);
+  REQUIRE(r.stones[0].drop_distance);
+  CHECK(to_string(*r.stones[0].drop_distance) == "2");
+  CHECK(r.stones[0].drop_event == DropEvent::vertex_face);
+  CHECK(r.stones[0].drop_against_container);
+  CHECK(r.stones[1].drop_event == DropEvent::overlap);
+  CHECK(to_string(r.metrics.used_height) == "3");
+  CHECK(to_string(*r.metrics.rho_honest) == "1/24");
+  CHECK(to_string(*r.metrics.rho_container) == "1/32");
+}
+
+TEST_CASE("certify3d: output is byte-identical for --jobs 1, 2, 3", "[certify3d]") {
+  for (const char* name : {"stack.json", "overlap.json", "tetra_edge.json"}) {
+    const Scene s = read_scene(fixture(std::string("scene3d/") + name));
+    const std::string one = dump(to_json(certify3d(s, {1}), s));
+    CHECK(one == dump(to_json(certify3d(s, {2}), s)));
+    CHECK(one == dump(to_json(certify3d(s, {3}), s)));
+  }
+}
+
+// ---- corpus: ETH stones placed with known overlaps and separations ----------------------------
+
+namespace {
+std::string eth(const std::string& f) { return data_root() + "/eth1100_subset/" + f; }
+Rational stats_volume(const std::string& file) {
+  const Json stats = read_json_file(data_root() + "/eth1100_subset/mesh_stats.json");
+  for (const auto& e : stats)
+    if (e["file"] == file) return parse_exact(e["signed_volume_exact"].get<std::string>());
+  throw std::runtime_error("no stats for " + file);
+}
+}  // namespace
+
+TEST_CASE("certify3d corpus: ETH scene with a known overlap, separations and a stack", "[corpus][certify3d]") {
+  if (!std::filesystem::exists(eth("0000.obj"))) {
+    WARN("skipped: " << eth("0000.obj") << " not found (set PACKORACLE_DATA)");
+    return;
+  }
+  const Mesh m0 = read_mesh(eth("0000.obj")), m1 = read_mesh(eth("0068.obj"));
+  const Box3 b0 = bounding_box(m0), b1 = bounding_box(m1);
+  const Rational z0 = -b0.min.z, z1 = -b1.min.z;
+  // 0204 stands 1/2 above 0068's top, same xy centre → it must land on 0068 (or the floor).
+  const Mesh m2 = read_mesh(eth("0204.obj"));
+  const Rational z2 = z1 + b1.max.z + Q("1/2") - bounding_box(m2).min.z;
+  auto num = [](const Rational& x) { return "\"" + to_string(x) + "\""; };
+  const std::string doc = R"({"container": {"box": {"min": [-2, -2, 0], "max": [40, 2, 10]}}, "stones": [)"
+      R"({"id": "0000a", "mesh": ")" + eth("0000.obj") + R"(", "pose": {"translation": [0, 0, )" + num(z0) + R"(]}},)"
+      R"({"id": "0000b", "mesh": ")" + eth("0000.obj") + R"(", "pose": {"translation": [0.01, 0, )" + num(z0) + R"(]}},)"
+      R"({"id": "0068", "mesh": ")" + eth("0068.obj") + R"(", "pose": {"translation": [10, 0, )" + num(z1) + R"(]}},)"
+      R"({"id": "0204", "mesh": ")" + eth("0204.obj") + R"(", "pose": {"translation": [10, 0, )" + num(z2) + R"(]}},)"
+      R"({"id": "0136q", "mesh": ")" + eth("0136.obj") + R"(", "pose": {"quaternion": [3, 1, 2, 1], "translation": [20, 0, 5]}},)"
+      R"({"id": "0136", "mesh": ")" + eth("0136.obj") + R"(", "pose": {"translation": [30, 0, 5]}}]})";
+  const Scene s = read_scene_json(parse_json_exact(doc, "eth scene"), "");
+  CHECK(s.meshes.size() == 4);
+  const Certify3dReport r = certify3d(s, {2});
+  CHECK_FALSE(r.feasible);
+  // exact volumes equal mesh_stats.json, also after the rational rotation
+  CHECK(r.stones[0].volume == stats_volume("0000.obj"));
+  CHECK(r.stones[1].volume == stats_volume("0000.obj"));
+  CHECK(r.stones[2].volume == stats_volume("0068.obj"));
+  CHECK(r.stones[3].volume == stats_volume("0204.obj"));
+  CHECK(r.stones[4].volume == stats_volume("0136.obj"));
+  CHECK(r.stones[5].volume == stats_volume("0136.obj"));
+  for (const StoneResult& st : r.stones) {
+    CHECK(st.mesh_valid);
+    CHECK(st.inside);
+  }
+  // only the shifted copies have meeting boxes: one overlapping pair, everything else separate
+  REQUIRE(r.pairs.size() == 1);
+  const PairResult& p = r.pairs[0];
+  CHECK(p.relation == PairRelation::overlap);
+  CHECK(p.intersection_volume > 0);
+  CHECK(p.intersection_volume < r.stones[0].volume);
+  REQUIRE(p.witness);
+  CHECK(strictly_inside_both(*p.witness, s.stones[0].placed, s.stones[1].placed));
+  // second exact method: CGAL corefine_and_compute_intersection + exact signed volume
+  const auto boolean = detail3d::intersection_volume_boolean(s.stones[0].placed, s.stones[1].placed);
+  REQUIRE(boolean);
+  CHECK(*boolean == p.intersection_volume);
+  // symmetric, and an identical copy overlaps by exactly its own volume
+  CHECK(classify_pair(s.stones[1].placed, s.stones[0].placed).intersection_volume == p.intersection_volume);
+  CHECK(classify_pair(s.stones[0].placed, s.stones[0].placed).intersection_volume == r.stones[0].volume);
+  CHECK(classify_pair(s.stones[0].placed, s.stones[2].placed).relation == PairRelation::separate);
+  // the stacked stone: drop distance cross-checked against the corefinement classifier
+  const StoneResult& top = r.stones[3];
+  REQUIRE(top.drop_distance);
+  CHECK(*top.drop_distance >= Q("1/2"));
+  CHECK(top.drop_event != DropEvent::none);
+  CHECK(top.drop_event != DropEvent::overlap);
+  if (top.drop_against == std::size_t(2)) {
+    const Mesh& lo = s.stones[2].placed;
+    const Mesh& hi = s.stones[3].placed;
+    const Rational t = *top.drop_distance;
+    CHECK(classify_pair(shifted(hi, 0, 0, -t), lo).relation == PairRelation::touching);
+    CHECK(classify_pair(shifted(hi, 0, 0, -t - Q("1/1000")), lo).relation == PairRelation::overlap);
+    CHECK(classify_pair(shifted(hi, 0, 0, -t + Q("1/1000")), lo).relation == PairRelation::separate);
+  } else {
+    CHECK(top.drop_event == DropEvent::floor);
+  }
+  // resting on the floor exactly (translation = −min z)
+  CHECK(*r.stones[0].drop_distance == 0);
+  CHECK(r.stones[2].drop_event == DropEvent::floor);
+  // jobs determinism on the corpus scene
+  CHECK(dump(to_json(r, s)) == dump(to_json(certify3d(s, {1}), s)));
+}
+
+// ---- properties (fixed seed via RC_PARAMS) -------------------------------------------------------
+#include <rapidcheck/catch.h>
+
+namespace {
+Rational R(long n, long d) {  // mpq_class(n, d) is not canonical by itself
+  Rational r(n, d);
+  r.canonicalize();
+  return r;
+}
+}  // namespace
+
+TEST_CASE("certify3d properties: corefinement volume of shifted cubes, exact drops", "[property][certify3d]") {
+  const Mesh cube = read_mesh(fixture("scene3d/cube.off"));
+  rc::prop("vol(C ∩ (C + s)) = Π (1 − |s_i|) and the witness is inside both", [&] {
+    const int den = *rc::gen::inRange(2, 40);
+    Rational s[3];
+    for (auto& si : s) si = R(*rc::gen::inRange(-den + 1, den), den);
+    const Mesh moved = shifted(cube, s[0], s[1], s[2]);
+    const PairResult p = classify_pair(cube, moved);
+    const Rational want = (1 - abs(s[0])) * (1 - abs(s[1])) * (1 - abs(s[2]));
+    RC_ASSERT(p.intersection_volume == want);
+    RC_ASSERT(p.relation == PairRelation::overlap);
+    RC_ASSERT(p.witness.has_value());
+    RC_ASSERT(strictly_inside_both(*p.witness, cube, moved));
+  });
+  rc::prop("a cube above another with an xy offset < 1 drops exactly by the gap", [&] {
+    const int den = *rc::gen::inRange(2, 30);
+    const Rational dx = R(*rc::gen::inRange(-den + 1, den), den), dy = R(*rc::gen::inRange(-den + 1, den), den);
+    const Rational gap = R(*rc::gen::inRange(0, 3 * den), den);
+    const Mesh top = shifted(cube, dx, dy, 1 + gap);
+    const auto h = drop_against(top, cube);
+    RC_ASSERT(h.has_value());
+    RC_ASSERT(h->t == gap);
+    RC_ASSERT(h->event == DropEvent::vertex_face);
+  });
+  rc::prop("a rational quaternion rotation keeps the cube's exact volume and is rigid", [&] {
+    std::array<Rational, 4> q;
+    for (auto& c : q) c = *rc::gen::inRange(-9, 10);
+    RC_PRE(q[0] != 0 || q[1] != 0 || q[2] != 0 || q[3] != 0);
+    Pose p;
+    p.kind = Pose::Kind::quaternion;
+    p.rotation = quaternion_matrix(q);
+    p.translation = {0, 0, 0};
+    assess_rigidity(p);
+    RC_ASSERT(p.rigid);
+    RC_ASSERT(mesh_volume(posed(cube, p)) == 1);
+  });
+}
+
+TEST_CASE("certify3d corpus: an invalid stone is reported (typed error) and its pairs are unchecked",
+          "[corpus][certify3d]") {
+  const std::string e = data_root() + "/stones3d/edge_cases/";
+  if (!std::filesystem::exists(e + "epfl_ex18_stone_153_open_selfintersecting.obj")) {
+    WARN("skipped: " << e << " not found (set PACKORACLE_DATA)");
+    return;
+  }
+  const std::string doc = R"({"container": {"box": {"min": [-100, -100, -100], "max": [100, 100, 100]}}, "stones": [)"
+      R"({"id": "open", "mesh": ")" + e + R"(epfl_ex18_stone_153_open_selfintersecting.obj"},)"
+      R"({"id": "g2", "mesh": ")" + e + R"(epfl_ex18_stone_153_open_selfintersecting.obj", "pose": {"translation": [1, 0, 0]}},)"
+      R"({"id": "g3", "mesh": ")" + e + R"(epfl_ex19_stone_054_genus2.obj", "pose": {"translation": [1, 0, 0]}}]})";
+  const Scene s = read_scene_json(parse_json_exact(doc, "edge scene"), "");
+  const Certify3dReport r = certify3d(s);
+  CHECK_FALSE(r.feasible);
+  CHECK_FALSE(r.stones[0].mesh_valid);
+  REQUIRE(r.stones[0].mesh_error);
+  CHECK(r.stones[0].mesh_error->code() == ErrorCode::mesh_open);
+  CHECK_FALSE(r.stones[0].drop_distance);
+  CHECK_FALSE(r.stones[1].mesh_valid);
+  CHECK(r.stones[2].mesh_valid);  // genus 2 is a valid solid
+  REQUIRE(r.pairs.size() >= 1);
+  CHECK(r.pairs[0].a == 0);
+  CHECK(r.pairs[0].b == 1);  // two copies of the open scan, shifted by 1: boxes meet
+  CHECK(r.pairs[0].relation == PairRelation::unchecked);
+  const OrderedJson j = to_json(r, s);
+  CHECK(j["stones"][0]["valid"] == false);
+  CHECK(j["stones"][0]["error"]["code"] == "mesh_open");
+  CHECK(j["pairs"][0]["intersection_volume"].is_null());
+}

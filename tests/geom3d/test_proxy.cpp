@@ -1,0 +1,119 @@
+// proxy-check (issue #4, part A): constructed cases with known exact answers.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <iostream>
+#include <rapidcheck/catch.h>
+
+#include "packoracle/mesh_check.hpp"
+#include "packoracle/proxy_check.hpp"
+#include "tests/test_support.hpp"
+
+using namespace packoracle;
+using packoracle::test::fixture;
+
+namespace {
+Mesh fx(const std::string& name) { return read_mesh(fixture("geom3d/" + name)); }
+std::string q(const Rational& x) { return to_string(x); }
+// axis-aligned box as a closed outward mesh
+Mesh box(const Point3& lo, const Point3& hi) {
+  Mesh m;
+  for (int k = 0; k < 8; ++k)
+    m.vertices.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+  m.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+}  // namespace
+
+TEST_CASE("proxy: two boxes covering 3/4 of the cube miss exactly 1/4 of its volume", "[proxy]") {
+  const ProxyReport r = proxy_check(fx("proxy_cube2.obj"), {fx("proxy_piece_a.obj"), fx("proxy_piece_b.obj")});
+  CHECK(q(r.mesh_volume) == "8");
+  CHECK(q(r.union_volume) == "6");
+  CHECK(q(r.missed_volume) == "2");
+  CHECK(q(r.missed_volume / r.mesh_volume) == "1/4");
+  CHECK(q(r.false_volume) == "0");
+  CHECK(r.all_convex);
+  REQUIRE(r.pieces.size() == 2);
+  CHECK(q(r.pieces[1].hull_volume) == "2");
+}
+
+TEST_CASE("proxy: a piece sticking out by a known volume gives that false volume", "[proxy]") {
+  const ProxyReport r = proxy_check(fx("proxy_cube2.obj"),
+                                    {fx("proxy_piece_a.obj"), fx("proxy_piece_b.obj"), fx("proxy_piece_c.obj")});
+  CHECK(q(r.missed_volume) == "0");
+  CHECK(q(r.false_volume) == "2");
+  CHECK(q(r.union_volume) == "10");
+  const OrderedJson j = to_json(r);
+  CHECK(j["false_volume"] == "2");
+}
+
+TEST_CASE("proxy: a non-convex piece is detected exactly (hull volume 7 vs 6)", "[proxy]") {
+  const ProxyReport r = proxy_check(fx("proxy_cube2.obj"), {fx("proxy_piece_l.obj")});
+  REQUIRE(r.pieces.size() == 1);
+  CHECK_FALSE(r.pieces[0].convex);
+  CHECK_FALSE(r.all_convex);
+  CHECK(q(r.pieces[0].volume) == "6");
+  CHECK(q(r.pieces[0].hull_volume) == "7");
+  CHECK(q(r.missed_volume) == "2");
+}
+
+TEST_CASE("proxy: a rotated piece with rational coordinates, exact Booleans", "[proxy]") {
+  // cube [0,1]^3 against itself rotated by q = (3,0,0,1) (cos = 4/5, sin = 3/5 about z), about (1/2,1/2,0)
+  const Mesh cube = fx("cube.obj");
+  const Matrix3 r = quaternion_to_matrix(3, 0, 0, 1);
+  CHECK(q(r[0][0]) == "4/5");
+  CHECK(q(r[1][0]) == "3/5");
+  const Point3 c{Rational(1) / 2, Rational(1) / 2, 0};
+  const Point3 t{c.x - (r[0][0] * c.x + r[0][1] * c.y), c.y - (r[1][0] * c.x + r[1][1] * c.y), 0};
+  const Mesh rot = transformed(cube, r, t);
+  REQUIRE(check_mesh(rot).valid);
+  const ProxyReport p = proxy_check(cube, {rot});
+  // missed = false by symmetry of equal volumes; and the identity vol(A∪B) = vol A + vol B − vol(A∩B)
+  CHECK(p.missed_volume == p.false_volume);
+  CHECK(sgn(p.missed_volume) > 0);
+  CHECK(mesh_volume(mesh_intersection(cube, rot)) == 1 - p.missed_volume);
+  CHECK(p.union_volume == 1);  // ∪ pieces = the one piece
+  CHECK(mesh_volume(mesh_union(cube, rot)) == 2 - mesh_volume(mesh_intersection(cube, rot)));
+  // the intersection of two unit squares rotated by atan(3/4) about the centre is an octagon;
+  // area = 1 - 4 corner triangles. Corner triangle legs solve a+b+c = 1 with b/a = 3/4, c = 5a/4:
+  // a(1 + 3/4 + 5/4) = 1 → a = 1/3, b = 1/4, area a·b/2 = 1/24; octagon area = 1 − 4/24 = 5/6.
+  CHECK(q(mesh_volume(mesh_intersection(cube, rot))) == "5/6");
+}
+
+TEST_CASE("proxy inputs must be valid solids (typed error naming the piece)", "[proxy]") {
+  try {
+    proxy_check(fx("proxy_cube2.obj"), {fx("proxy_piece_a.obj"), fx("open_box.obj")});
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.code() == ErrorCode::mesh_open);
+    CHECK(e.item() == std::optional<long>(1));
+  }
+}
+
+TEST_CASE("property: inclusion-exclusion for random boxes, exact", "[property][proxy]") {
+  rc::prop("vol(A∪B) + vol(A∩B) = vol A + vol B", [] {
+    auto coord = []() -> Rational { return Rational(*rc::gen::inRange(0, 12)) / 4; };
+    auto ext = []() -> Rational { return Rational(*rc::gen::inRange(1, 9)) / 4; };
+    auto bx = [&] {
+      const Point3 lo{coord(), coord(), coord()};
+      return box(lo, {lo.x + ext(), lo.y + ext(), lo.z + ext()});
+    };
+    const Mesh a = bx(), b = bx();
+    if (std::getenv("PACKORACLE_TRACE"))
+      std::cerr << "boxes " << to_string(a.vertices[0].x) << ' ' << to_string(a.vertices[0].y) << ' '
+                << to_string(a.vertices[0].z) << ' ' << to_string(a.vertices[7].x) << ' ' << to_string(a.vertices[7].y)
+                << ' ' << to_string(a.vertices[7].z) << " | " << to_string(b.vertices[0].x) << ' '
+                << to_string(b.vertices[0].y) << ' ' << to_string(b.vertices[0].z) << ' ' << to_string(b.vertices[7].x)
+                << ' ' << to_string(b.vertices[7].y) << ' ' << to_string(b.vertices[7].z) << std::endl;
+    Rational u, i;
+    try {
+      u = mesh_volume(mesh_union(a, b));
+      i = mesh_volume(mesh_intersection(a, b));
+    } catch (const Error& e) {
+      RC_PRE(e.code() != ErrorCode::resource_limit);  // boxes touching along an edge only
+      throw;
+    }
+    RC_ASSERT(u + i == mesh_volume(a) + mesh_volume(b));
+  });
+}

@@ -1,0 +1,223 @@
+// Closed feasible set and bottom-left point (§1.4–1.5, issue #2): hand-derived exact answers,
+// fast path == independent reference, and the cases regularized Booleans lose.
+#include <catch2/catch.hpp>
+
+#include "packoracle/error.hpp"
+#include "src/nest2d/feasible_internal.hpp"
+#include "tests/nest2d/test_feasible_support.hpp"
+
+using namespace packoracle;
+using namespace packoracle::test;
+
+namespace {
+
+FeasibleProblem problem(Polygon sheet, std::vector<Polygon> obstacles, Polygon moving, Rational sigma = 0) {
+  FeasibleProblem p;
+  p.sheet = std::move(sheet);
+  p.obstacles = std::move(obstacles);
+  p.moving = std::move(moving);
+  p.clearance = sigma;
+  return p;
+}
+
+Region expected(std::vector<Polygon> faces, std::vector<Segment2> edges, std::vector<Point2> points = {}) {
+  Region r{std::move(faces), std::move(edges), std::move(points)};
+  detail::finish_region(r);
+  return r;
+}
+
+// Runs both paths, checks each against the expected region and bottom-left point.
+void check(const FeasibleProblem& pr, const Region& want, std::optional<Point2> bl, int dim, bool exact = true) {
+  const FeasibleResult fast = feasible_set(pr);
+  const FeasibleResult ref = feasible_set_reference(pr);
+  INFO("fast: " << str(fast.feasible));
+  INFO("reference: " << str(ref.feasible));
+  INFO("expected: " << str(want));
+  CHECK(same_region(fast.feasible, want));
+  CHECK(same_region(ref.feasible, want));
+  REQUIRE(fast.bottom_left.has_value() == bl.has_value());
+  REQUIRE(ref.bottom_left.has_value() == bl.has_value());
+  if (bl) {
+    CHECK(str(*fast.bottom_left) == str(*bl));
+    CHECK(str(*ref.bottom_left) == str(*bl));
+  }
+  CHECK(fast.dimension == dim);
+  CHECK(ref.dimension == dim);
+  CHECK(fast.exact == exact);
+  CHECK(ref.exact == exact);
+}
+
+const Polygon kB = rect(0, 0, 2, 2);  // the 2×2 moving part of most cases
+
+}  // namespace
+
+TEST_CASE("feasible: slot of exactly the part's width is a segment (dimension 1)", "[feasible]") {
+  // obstacles [0,4]×[0,6] and [6,10]×[0,6] leave a slot x ∈ [4,6]: B slides on x = 4
+  const auto pr = problem(rect(0, 0, 10, 10), {rect(0, 0, 4, 6), rect(6, 0, 10, 6)}, kB);
+  check(pr, expected({rect(0, 6, 8, 8)}, {{P(4, 0), P(4, 6)}}), P(4, 0), 1);
+  SECTION("regularized Booleans lose the slot") {
+    const FeasibleResult reg = detail::feasible_set_regularized(pr);
+    CHECK(same_region(reg.feasible, expected({rect(0, 6, 8, 8)}, {})));
+    CHECK(str(*reg.bottom_left) == "(0,6)");
+    CHECK(reg.dimension == 2);
+  }
+}
+
+TEST_CASE("feasible: pocket of exactly the part's size is a point (dimension 0)", "[feasible]") {
+  const auto pr =
+      problem(rect(0, 0, 10, 10), {rect(0, 0, 4, 4), rect(6, 0, 10, 4), rect(4, 2, 6, 4)}, kB);
+  check(pr, expected({rect(0, 4, 8, 8)}, {}, {P(4, 0)}), P(4, 0), 0);
+  const FeasibleResult reg = detail::feasible_set_regularized(pr);
+  CHECK(str(*reg.bottom_left) == "(0,4)");
+}
+
+TEST_CASE("feasible: empty feasible set", "[feasible]") {
+  const auto pr = problem(rect(0, 0, 10, 10), {rect(4, 4, 6, 6)}, rect(0, 0, 6, 6));
+  check(pr, Region{}, std::nullopt, -1);
+  // the part larger than the sheet: IFP = ∅
+  check(problem(rect(0, 0, 3, 3), {}, rect(0, 0, 4, 1)), Region{}, std::nullopt, -1);
+}
+
+TEST_CASE("feasible: the part equal to the sheet is a point", "[feasible]") {
+  check(problem(rect(0, 0, 3, 2), {}, rect(5, 5, 8, 7)), expected({}, {}, {P(-5, -5)}), P(-5, -5), 0);
+}
+
+TEST_CASE("feasible: sheet with a hole", "[feasible]") {
+  SECTION("a frame corridor of exactly the part's width: F is the boundary of a square") {
+    const Polygon sheet = make_polygon(rect_ring(0, 0, 10, 10), {rect_ring(2, 2, 8, 8)});
+    check(problem(sheet, {}, kB),
+          expected({}, {{P(0, 0), P(8, 0)}, {P(0, 0), P(0, 8)}, {P(8, 0), P(8, 8)}, {P(0, 8), P(8, 8)}}), P(0, 0),
+          1);
+  }
+  SECTION("a wider frame: one face with a hole") {
+    const Polygon sheet = make_polygon(rect_ring(0, 0, 10, 10), {rect_ring(3, 3, 7, 7)});
+    check(problem(sheet, {}, kB), expected({make_polygon(rect_ring(0, 0, 8, 8), {rect_ring(1, 1, 7, 7)})}, {}),
+          P(0, 0), 2);
+  }
+  SECTION("a hole and an obstacle: the part fits between them exactly") {
+    // hole [4,6]×[2,8]; obstacle [0,0]-[2,10] at the left wall; B 2×2 in the corridor x ∈ [2,4]
+    const Polygon sheet = make_polygon(rect_ring(0, 0, 10, 10), {rect_ring(4, 2, 6, 8)});
+    const auto pr = problem(sheet, {rect(0, 0, 2, 10)}, kB);
+    // x ∈ [2,8]: y ≤ 0 (bottom strip) or y ≥ 8 (top strip) or x = 2 (left corridor) or x ≥ 6
+    check(pr, expected({rect(6, 0, 8, 8)}, {{P(2, 0), P(6, 0)}, {P(2, 8), P(6, 8)}, {P(2, 0), P(2, 8)}}), P(2, 0),
+          1);
+  }
+}
+
+TEST_CASE("feasible: non-convex obstacle (a U) with a notch of exactly the part's width", "[feasible]") {
+  const Polygon u = poly({{2, 0}, {8, 0}, {8, 6}, {6, 6}, {6, 2}, {4, 2}, {4, 6}, {2, 6}});
+  const auto pr = problem(rect(0, 0, 10, 10), {u}, kB);
+  // the notch is a crack of NFP(U, B); the wall strips x ∈ [0,2], [8,10] are IFP ∩ closure seams
+  check(pr, expected({rect(0, 6, 8, 8)}, {{P(0, 0), P(0, 6)}, {P(4, 2), P(4, 6)}, {P(8, 0), P(8, 6)}}), P(0, 0), 1);
+  const FeasibleResult reg = detail::feasible_set_regularized(pr);
+  CHECK(reg.feasible.edges.empty());
+  CHECK(str(*reg.bottom_left) == "(0,6)");
+}
+
+TEST_CASE("feasible: obstacle exactly one part width from the sheet wall (seam with the IFP boundary)",
+          "[feasible]") {
+  const auto pr = problem(rect(0, 0, 10, 10), {rect(2, 0, 4, 6)}, kB);
+  check(pr, expected({rect(4, 0, 8, 8), rect(0, 6, 4, 8)}, {{P(0, 0), P(0, 6)}}), P(0, 0), 1);
+  const FeasibleResult reg = detail::feasible_set_regularized(pr);
+  CHECK(str(*reg.bottom_left) == "(4,0)");
+  CHECK(reg.dimension == 2);
+}
+
+TEST_CASE("feasible: non-convex moving part (an L) in an L-shaped pocket", "[feasible]") {
+  // sheet 4×4; obstacle = the complement of an L of arms width 1 in the lower-left corner, so the
+  // L-shaped part fits exactly at the origin only
+  const Polygon l = poly({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}});
+  const Polygon obstacle = poly({{3, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 3}, {1, 3}, {1, 1}, {3, 1}});
+  check(problem(rect(0, 0, 4, 4), {obstacle}, l), expected({}, {}, {P(0, 0)}), P(0, 0), 0);
+}
+
+TEST_CASE("feasible: clearance 1/2 against a full-height wall (octagon exact here)", "[feasible][clearance]") {
+  const auto pr = problem(rect(0, 0, 10, 10), {rect(4, 0, 6, 10)}, kB, Rational(1, 2));
+  const Polygon left = make_polygon({P("1/2", "1/2"), P("3/2", "1/2"), P("3/2", "15/2"), P("1/2", "15/2")}, {});
+  const Polygon right = make_polygon({P("13/2", "1/2"), P("15/2", "1/2"), P("15/2", "15/2"), P("13/2", "15/2")}, {});
+  check(pr, expected({left, right}, {}), P("1/2", "1/2"), 2, /*exact=*/false);
+}
+
+TEST_CASE("feasible: clearance 1/2 in a slot of width 2 + 2σ (octagon chamfer at the corners)",
+          "[feasible][clearance]") {
+  // slot x ∈ [4,7] between [0,4]×[0,6] and [7,11]×[0,6]: B (2 wide) fits on x = 9/2 exactly.
+  // Above the slot the octagon's chamfers x + y ≥ 10 + c and y − x ≥ 1 + c (c = 707107/10^6) cut a
+  // V whose tip (9/2, 11/2 + c) is where the segment meets the face.
+  const auto pr = problem(rect(0, 0, 11, 10), {rect(0, 0, 4, 6), rect(7, 0, 11, 6)}, kB, Rational(1, 2));
+  CHECK(detail::octagon_c(Rational(1, 2)) == Q("707107/1000000"));
+  const Polygon face = make_polygon({P("1/2", "13/2"), P("4207107/1000000", "13/2"), P("9/2", "6207107/1000000"),
+                                     P("4792893/1000000", "13/2"), P("17/2", "13/2"), P("17/2", "15/2"),
+                                     P("1/2", "15/2")},
+                                    {});
+  check(pr, expected({face}, {{P("9/2", "1/2"), P("9/2", "6207107/1000000")}}), P("9/2", "1/2"), 1, false);
+  // conservative: (83/20, 162/25) is at distance² 0.2529 ≥ σ² from the corner (4,6), so in F_σ, but
+  // x + y = 10.63 < 10 + c puts it under the chamfer: F_σ \ F'
+  CHECK(detail::satisfies_clearance(pr, P("83/20", "162/25")));
+  CHECK_FALSE(contains_point(feasible_set(pr).feasible, P("83/20", "162/25")));
+}
+
+TEST_CASE("feasible: the octagon contains the disk (c² ≥ 2σ²) and is exact on the axes", "[feasible][clearance]") {
+  for (const char* s : {"1/2", "1", "3/7", "1e-9", "1000"}) {
+    const Rational sigma = Q(s), c = detail::octagon_c(sigma);
+    CHECK(c * c >= 2 * sigma * sigma);
+    const Polygon oct = detail::clearance_octagon(sigma);
+    CHECK(oct.outer.size() == 8);
+    const Box2 b = bounding_box(oct);
+    CHECK(b.max.x == sigma);
+    CHECK(b.min.y == -sigma);
+  }
+  // B ⊕ P by the two independent constructions
+  const Polygon l = poly({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}});
+  const Polygon g1 = detail::grown_by_octagon_reference(l, Rational(1, 4));
+  const Nfp g2 = nfp(l, detail::clearance_octagon(Rational(1, 4)));
+  REQUIRE(g2.closure.size() == 1);
+  CHECK(difference({g1}, g2.closure).empty());
+  CHECK(difference(g2.closure, {g1}).empty());
+}
+
+TEST_CASE("feasible: negative clearance is rejected", "[feasible]") {
+  auto pr = problem(rect(0, 0, 4, 4), {}, kB, Rational(-1));
+  try {
+    feasible_set(pr);
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.code() == ErrorCode::invalid_argument);
+    CHECK(e.message() == "clearance must be >= 0");
+  }
+}
+
+// A tiny greedy nester (issue #2, "tight bottom-left steps"): unit-grid rectangles placed one after
+// another at the bottom-left point of F; the fast path must find exactly the reference's point at
+// every step. Prints how many steps had a lower-dimensional bottom-left.
+TEST_CASE("feasible: tight bottom-left steps of a greedy nester", "[feasible][greedy]") {
+  const std::vector<std::pair<int, int>> parts{{2, 1}, {1, 2}, {2, 2}, {1, 1}, {3, 1}, {1, 3}, {2, 1}, {1, 2},
+                                               {2, 2}, {1, 1}, {3, 1}, {1, 1}, {2, 1}, {1, 2}, {1, 1}, {2, 2},
+                                               {1, 1}, {1, 1}, {2, 1}, {1, 1}, {1, 2}, {1, 1}, {3, 1}, {1, 1}};
+  int steps = 0, placed = 0, lower_dim = 0, regularized_misses = 0;
+  for (const auto& sheet : {rect(0, 0, 6, 5), rect(0, 0, 7, 4)}) {
+    std::vector<Polygon> obstacles;
+    for (const auto& [w, h] : parts) {
+      const auto pr = problem(sheet, obstacles, rect(0, 0, w, h));
+      const FeasibleResult fast = feasible_set(pr);
+      const FeasibleResult ref = feasible_set_reference(pr);
+      ++steps;
+      INFO("step " << steps << " part " << w << "x" << h << "\nfast " << str(fast.feasible) << "\nref  "
+                   << str(ref.feasible));
+      REQUIRE(same_region(fast.feasible, ref.feasible));
+      REQUIRE(fast.bottom_left.has_value() == ref.bottom_left.has_value());
+      REQUIRE(fast.dimension == ref.dimension);
+      if (!fast.bottom_left) continue;
+      REQUIRE(*fast.bottom_left == *ref.bottom_left);
+      if (fast.dimension < 2) ++lower_dim;
+      const FeasibleResult reg = detail::feasible_set_regularized(pr);
+      if (!reg.bottom_left || *reg.bottom_left != *fast.bottom_left) ++regularized_misses;
+      obstacles.push_back(translated(pr.moving, *fast.bottom_left));
+      ++placed;
+    }
+  }
+  WARN("greedy nester: " << steps << " steps, " << placed << " placed, " << lower_dim
+                         << " with a lower-dimensional bottom-left, " << regularized_misses
+                         << " where the regularized bottom-left differs");
+  CHECK(placed > 10);
+  CHECK(lower_dim > 0);
+}

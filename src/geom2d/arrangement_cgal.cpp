@@ -1,6 +1,5 @@
 // Exact cell classification of a segment arrangement (§1.4): the slow-but-complete way to turn a
 // set described by a membership test into a closed Region that keeps its segments and points.
-#include <CGAL/Arr_landmarks_point_location.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 
@@ -10,6 +9,7 @@
 
 #include "packoracle/arrangement.hpp"
 #include "packoracle/error.hpp"
+#include "packoracle/predicates.hpp"
 #include "src/geom2d/cgal_convert.hpp"
 
 namespace packoracle {
@@ -20,13 +20,25 @@ using Arrangement = CGAL::Arrangement_2<Traits>;
 using Vertex = Arrangement::Vertex_const_handle;
 using Halfedge = Arrangement::Halfedge_const_handle;
 using Face = Arrangement::Face_const_handle;
-using Locator = CGAL::Arr_landmarks_point_location<Arrangement>;
 
 Point2 midpoint(const Point2& a, const Point2& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
 
-// A point strictly inside bounded face f: nudge from the midpoint of an outer-boundary halfedge to
-// its left (the face's side) until point location confirms f.
-Point2 face_sample(const Arrangement& arr, const Locator& pl, Face f) {
+// A point strictly inside bounded face f, without point location (CGAL's landmark locator overflowed
+// the stack on large NFP arrangements): nudge from the midpoint m of an outer-boundary halfedge to
+// its left (the face's side); p = m + k·n lies in f iff the segment (m, p] meets no boundary edge of
+// f and no isolated vertex of f — every other cell is separated from f by f's own boundary.
+Point2 face_sample(Face f) {
+  std::vector<Segment2> boundary;
+  std::vector<Point2> lone;
+  auto collect = [&](Arrangement::Ccb_halfedge_const_circulator c) {
+    auto start = c;
+    do boundary.push_back({cgal::from_cgal(c->source()->point()), cgal::from_cgal(c->target()->point())});
+    while (++c != start);
+  };
+  collect(f->outer_ccb());
+  for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) collect(*h);
+  for (auto v = f->isolated_vertices_begin(); v != f->isolated_vertices_end(); ++v) lone.push_back(cgal::from_cgal(v->point()));
+  // Only the starting edge (or its twin, on an antenna) passes through m, an edge midpoint.
   Arrangement::Ccb_halfedge_const_circulator start = f->outer_ccb(), c = start;
   do {
     const Point2 s = cgal::from_cgal(c->source()->point()), t = cgal::from_cgal(c->target()->point());
@@ -35,10 +47,15 @@ Point2 face_sample(const Arrangement& arr, const Locator& pl, Face f) {
     Rational k(1, 2);
     for (int i = 0; i < 200; ++i, k /= 2) {
       const Point2 p{m.x + k * nx, m.y + k * ny};
-      auto obj = pl.locate(cgal::to_cgal(p));
-      if (const Face* g = boost::get<Face>(&obj)) {
-        if (*g == f) return p;
-      }
+      bool clear = true;
+      for (const Segment2& e : boundary)
+        if (!on_segment(m, e.a, e.b) && segments_intersect(m, p, e.a, e.b)) {
+          clear = false;
+          break;
+        }
+      for (const Point2& v : lone)
+        if (clear && on_segment(v, m, p)) clear = false;
+      if (clear) return p;
     }
   } while (++c != start);
   throw Error(ErrorCode::internal, "classify_arrangement: no sample point found for a face");
@@ -106,7 +123,6 @@ Region classify_arrangement(const std::vector<Segment2>& segments, const std::fu
   }
   CGAL::insert(arr, curves.begin(), curves.end());
   for (const auto& p : isolated) CGAL::insert_point(arr, p);
-  Locator pl(arr);
 
   ArrangementStats st;
   st.vertices = arr.number_of_vertices();
@@ -137,7 +153,7 @@ Region classify_arrangement(const std::vector<Segment2>& segments, const std::fu
       }
       in = call(far);
     } else {
-      in = call(face_sample(arr, pl, f));
+      in = call(face_sample(f));
     }
     face_in[key(f)] = in;
   }

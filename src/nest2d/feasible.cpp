@@ -535,7 +535,25 @@ std::vector<Segment2> merge_collinear(const std::vector<Segment2>& edges) {
   return out;
 }
 
+namespace {
+// Drops straight-through vertices (prev, v, next collinear): the point set is unchanged, and the
+// Boolean and the arrangement paths then print the same rings.
+void drop_straight_vertices(Ring& r) {
+  Ring out;
+  for (size_t i = 0; i < r.size(); ++i) {
+    const Point2& a = r[(i + r.size() - 1) % r.size()];
+    const Point2& c = r[(i + 1) % r.size()];
+    if (orientation(a, r[i], c) != 0) out.push_back(r[i]);
+  }
+  if (out.size() >= 3) r = std::move(out);
+}
+}  // namespace
+
 void finish_region(Region& r) {
+  for (Polygon& f : r.faces) {
+    drop_straight_vertices(f.outer);
+    for (Ring& h : f.holes) drop_straight_vertices(h);
+  }
   r.edges = merge_collinear(r.edges);
   std::vector<Point2> pts;
   for (const Point2& p : r.points) {

@@ -113,8 +113,9 @@ Region ifp_generic(const Polygon& sheet, const Polygon& moving) {
   Region out;
   if (too_big(sb, bb)) return out;
   const std::vector<Polygon> e = complement_in_frame(sheet, bb);
-  const Nfp n = nfp_of_set(e, moving);
-  out.faces = box_minus(range_box(sb, bb), n.closure);
+  const Box2 q = range_box(sb, bb);
+  const Nfp n = nfp_of_set(e, moving, nullptr, &q);  // cracks of NFP(E,B) lie in P ⊆ Q
+  out.faces = box_minus(q, n.closure);
   out.edges = n.crack_edges;
   out.points = n.crack_points;
   canonicalize(out);
@@ -151,12 +152,16 @@ Region ifp_hull(const Polygon& sheet, const Polygon& moving) {
       }
     Nfp n;
     n.closure = detail::union_closure(moved);
-    detail::recover_cracks(n, std::move(segs), [&](const Point2& p) {
-      for (const Point2& v : hull)
-        if (locate(Point2{p.x + v.x, p.y + v.y}, sheet) == Location::outside) return true;
-      return false;
-    });
-    r.faces = detail::box_minus(range_box(sb, bb), n.closure);
+    const Box2 q = range_box(sb, bb);
+    detail::recover_cracks(
+        n, std::move(segs),
+        [&](const Point2& p) {
+          for (const Point2& v : hull)
+            if (locate(Point2{p.x + v.x, p.y + v.y}, sheet) == Location::outside) return true;
+          return false;
+        },
+        nullptr, &q);
+    r.faces = detail::box_minus(q, n.closure);
     r.edges = n.crack_edges;
     r.points = n.crack_points;
   }

@@ -33,12 +33,15 @@ struct NfpStats {
 
 // NFP of a set of interior-disjoint fixed polygons against one moving polygon: the closure and the
 // cracks of O = ∪_i O(fixed_i, moving). The fast path of nfp() and of ifp().
-Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats = nullptr);
+Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats = nullptr,
+               const Box2* clip = nullptr);
 // The crack recovery of nfp_of_set, for any open set O with closure `out.closure`: `raw` must
 // contain ∂O and every crack, lie in the closure, and in_open_set(p) decide p ∈ O. Fills
 // out.crack_edges / out.crack_points (docs/nfp_ifp.md §2).
+// With `clip`, only cracks meeting that closed box are wanted: segments missing it are dropped
+// (every cut of a piece inside the box comes from a segment that meets the box).
 void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<bool(const Point2&)>& in_open_set,
-                    NfpStats* stats = nullptr);
+                    NfpStats* stats = nullptr, const Box2* clip = nullptr);
 // Reference: arrangement of ALL convolution segments, cells classified by the direct test.
 Nfp nfp_of_set_reference(const std::vector<Polygon>& fixed, const Polygon& moving);
 

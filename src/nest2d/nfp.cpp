@@ -383,8 +383,15 @@ void normalize_cracks(std::vector<Segment2>& edges, std::vector<Point2>& points)
 }
 
 void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<bool(const Point2&)>& in_open_set,
-                    NfpStats* stats) {
-  // 1. candidate segments, deduplicated
+                    NfpStats* stats, const Box2* clip) {
+  // 1. candidate segments (meeting the clip box), deduplicated
+  if (clip)
+    raw.erase(std::remove_if(raw.begin(), raw.end(),
+                             [&](const Segment2& s) {
+                               return std::max(s.a.x, s.b.x) < clip->min.x || std::min(s.a.x, s.b.x) > clip->max.x ||
+                                      std::max(s.a.y, s.b.y) < clip->min.y || std::min(s.a.y, s.b.y) > clip->max.y;
+                             }),
+              raw.end());
   for (Segment2& s : raw)
     if (xy_less(s.b, s.a)) std::swap(s.a, s.b);
   std::sort(raw.begin(), raw.end(), [](const Segment2& p, const Segment2& q) {
@@ -494,7 +501,7 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
   if (stats) stats->t_classify += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
 }
 
-Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats) {
+Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats, const Box2* clip) {
   const Polygon m = reflected(moving);
   Nfp out;
   const auto t0 = std::chrono::steady_clock::now();
@@ -509,14 +516,20 @@ Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStat
     stats->t_segments += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
   const size_t f0 = g_fallbacks;
-  recover_cracks(out, std::move(raw), [&](const Point2& p) { return overlaps_fast(fs, p); }, stats);
+  recover_cracks(out, std::move(raw), [&](const Point2& p) { return overlaps_fast(fs, p); }, stats, clip);
   if (stats) stats->full_tests += g_fallbacks - f0;
   return out;
 }
 
 }  // namespace detail
 
-Nfp nfp(const Polygon& fixed, const Polygon& moving) { return detail::nfp_of_set({fixed}, moving); }
+Nfp nfp(const Polygon& fixed, const Polygon& moving) {
+  Nfp n = detail::nfp_of_set({fixed}, moving);
+  Region r{std::move(n.closure), {}, {}};
+  canonicalize(r);  // rings start at their bottom-left vertex, polygons sorted: byte-identical output
+  n.closure = std::move(r.faces);
+  return n;
+}
 
 bool in_overlap_locus(const Nfp& n, const Point2& p) {
   bool inside = false;

@@ -5,6 +5,7 @@
 // the lower-dimensional parts of X (they lie in int(closure), docs/nfp_ifp.md §3).
 #include "packoracle/arrangement.hpp"
 #include "packoracle/predicates.hpp"
+#include "packoracle/region.hpp"
 #include "src/nest2d/nest_internal.hpp"
 
 namespace packoracle {
@@ -46,7 +47,11 @@ Nfp nfp_of_set_reference(const std::vector<Polygon>& fixed, const Polygon& movin
 }  // namespace detail
 
 Nfp nfp_reference(const Polygon& fixed, const Polygon& moving) {
-  return detail::nfp_of_set_reference({fixed}, moving);
+  Nfp n = detail::nfp_of_set_reference({fixed}, moving);
+  Region r{std::move(n.closure), {}, {}};
+  canonicalize(r);
+  n.closure = std::move(r.faces);
+  return n;
 }
 
 }  // namespace packoracle

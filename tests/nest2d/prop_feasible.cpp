@@ -181,6 +181,7 @@ TEST_CASE("feasible properties", "[property][feasible]") {
     RC_ASSERT(fast.bottom_left.has_value() == ref.bottom_left.has_value());
     if (fast.bottom_left) RC_ASSERT(*fast.bottom_left == *ref.bottom_left);
     RC_TAG(fast.dimension);
+    RC_CLASSIFY(str(fast.feasible) == str(ref.feasible), "same canonical text");
   });
 
   rc::prop("contains_point(F, p) <=> direct test, slanted convex pieces (fast path only)", [] {
@@ -204,10 +205,16 @@ TEST_CASE("feasible properties", "[property][feasible]") {
     }
     RC_ASSERT(*fast.bottom_left == *brute);
     RC_ASSERT(direct_member(pr, *brute));
-    // nothing of F is strictly below-left of it: the reference region's points are all ≥ it
-    const int dim = fast.dimension;
-    RC_ASSERT(dim >= 0);
-    RC_ASSERT(dim <= 2);
+    // no feasible probe point (direct test) is lexicographically below it
+    for (const Point2& p : probe_points(pr, ref.feasible, 16))
+      if (bottom_left_less(p, *brute)) RC_ASSERT(!direct_member(pr, p));
+    // the dimension is the local one: on a face → 2, on an edge → 1, else 0 (§1.5)
+    int dim = 0;
+    for (const Segment2& e : ref.feasible.edges)
+      if (on_segment(*brute, e.a, e.b)) dim = 1;
+    for (const Polygon& f : ref.feasible.faces)
+      if (locate(*brute, f) != Location::outside) dim = 2;
+    RC_ASSERT(fast.dimension == dim);
   });
 
   rc::prop("sigma > 0: fast == reference and every probed point of F' has clearance >= sigma", [] {
@@ -227,7 +234,7 @@ TEST_CASE("feasible properties", "[property][feasible]") {
 // CGAL::Arr_landmarks_point_location on some of these instances (e.g. sheet [0,6]×[0,3], moving
 // triangle (0,0)(1,0)(0,1), obstacles (4,0)(6,0)(5,2) and (1,1)(4,0)(3,2)(1,3)); with
 // Arr_walk_along_line_point_location it passes 200/200 (seed 20261213). Retag [property] after the fix.
-TEST_CASE("feasible properties, slanted convex pieces", "[.][feasible-slanted]") {
+TEST_CASE("feasible properties, slanted convex pieces", "[property][feasible]") {
   rc::prop("fast == reference and contains_point <=> direct test, slanted convex pieces", [] {
     const FeasibleProblem pr = gen_slanted_instance();
     const FeasibleResult fast = feasible_set(pr), ref = feasible_set_reference(pr);

@@ -122,11 +122,9 @@ TEST_CASE("ifp_hull equals ifp when the sheet is convex", "[property][ifp]") {
   });
 }
 
-// Compiled only with -DPACKORACLE_HULL_REFERENCE_PROPERTY until classify_arrangement survives
-// tests/fixtures/nest2d/ifp_hull_classify_crash.json (stack overflow in CGAL's landmark point
-// location, reported to the lead).
-#ifdef PACKORACLE_HULL_REFERENCE_PROPERTY
-TEST_CASE("ifp_hull equals its arrangement reference", "[.ifp_hull_reference]") {
+// classify_arrangement once overflowed the stack (CGAL landmark point location) on
+// tests/fixtures/nest2d/ifp_hull_classify_crash.json; face samples no longer use point location.
+TEST_CASE("ifp_hull equals its arrangement reference", "[property]") {
   rc::prop("ifp_hull == ifp_hull_reference", [] {
     const Polygon s = scaled(*gen_polygon(4), 2);
     const Polygon b = *gen_polygon(2);
@@ -136,4 +134,4 @@ TEST_CASE("ifp_hull equals its arrangement reference", "[.ifp_hull_reference]") 
     RC_ASSERT(same_region(h, detail::ifp_hull_reference(s, b)));
   });
 }
-#endif
+

@@ -9,6 +9,7 @@
 #include "packoracle/booleans.hpp"
 #include "packoracle/nest2d.hpp"
 #include "packoracle/predicates.hpp"
+#include "src/nest2d/nest_internal.hpp"
 #include "tests/nest2d/prop_nfp_gen.hpp"
 #include "tests/test_support.hpp"
 
@@ -109,5 +110,32 @@ TEST_CASE("nfp: exact-fit rectangles in orthogonal parts (many cracks)", "[prope
       RC_ASSERT(n.crack_edges[i].b == r.crack_edges[i].b);
     }
     RC_ASSERT(n.crack_points == r.crack_points);
+  });
+}
+
+TEST_CASE("nfp of a set of fixed parts (corridors between parts) equals the reference", "[property][nfp]") {
+  rc::prop("nfp_of_set == nfp_of_set_reference, two parts a gap of 0, 1/2 or 1 apart", [] {
+    const Polygon a1 = *gen_ortho(3, false);
+    const Polygon a2r = *gen_ortho(3, false);
+    const Rational gap = *rc::gen::element(Rational(0), Rational(1, 2), Rational(1));
+    const Box2 b1 = bounding_box(a1), b2 = bounding_box(a2r);
+    const Polygon a2 = translated(a2r, {b1.max.x - b2.min.x + gap, Rational(*rc::gen::inRange(-1, 2))});
+    const Polygon b = make_polygon({{Rational(0), Rational(0)}, {Rational(1, 2), Rational(0)}, {Rational(1, 2), Rational(1)}, {Rational(0), Rational(1)}}, {});
+    const std::vector<Polygon> fixed{a1, a2};
+    const Nfp n = detail::nfp_of_set(fixed, b);
+    const Nfp r = detail::nfp_of_set_reference(fixed, b);
+    RC_TAG(n.crack_edges.empty() && n.crack_points.empty() ? "no cracks" : "cracks");
+    RC_ASSERT(difference(n.closure, r.closure).empty());
+    RC_ASSERT(difference(r.closure, n.closure).empty());
+    RC_ASSERT(n.crack_edges.size() == r.crack_edges.size());
+    for (size_t i = 0; i < n.crack_edges.size(); ++i) {
+      RC_ASSERT(n.crack_edges[i].a == r.crack_edges[i].a);
+      RC_ASSERT(n.crack_edges[i].b == r.crack_edges[i].b);
+    }
+    RC_ASSERT(n.crack_points == r.crack_points);
+    for (const Point2& p : probes(n)) {
+      const Polygon moved = translated(b, p);
+      RC_ASSERT(in_overlap_locus(n, p) == (interiors_overlap(a1, moved).has_value() || interiors_overlap(a2, moved).has_value()));
+    }
   });
 }

@@ -35,6 +35,7 @@ void check(const FeasibleProblem& pr, const Region& want, std::optional<Point2> 
   INFO("expected: " << str(want));
   CHECK(same_region(fast.feasible, want));
   CHECK(same_region(ref.feasible, want));
+  CHECK(str(fast.feasible) == str(ref.feasible));  // the same canonical text, not only the same set
   REQUIRE(fast.bottom_left.has_value() == bl.has_value());
   REQUIRE(ref.bottom_left.has_value() == bl.has_value());
   if (bl) {
@@ -204,6 +205,7 @@ TEST_CASE("feasible: tight bottom-left steps of a greedy nester", "[feasible][gr
       INFO("step " << steps << " part " << w << "x" << h << "\nfast " << str(fast.feasible) << "\nref  "
                    << str(ref.feasible));
       REQUIRE(same_region(fast.feasible, ref.feasible));
+      REQUIRE(str(fast.feasible) == str(ref.feasible));
       REQUIRE(fast.bottom_left.has_value() == ref.bottom_left.has_value());
       REQUIRE(fast.dimension == ref.dimension);
       if (!fast.bottom_left) continue;
@@ -220,4 +222,36 @@ TEST_CASE("feasible: tight bottom-left steps of a greedy nester", "[feasible][gr
                          << " where the regularized bottom-left differs");
   CHECK(placed > 10);
   CHECK(lower_dim > 0);
+}
+
+// The problem documents in tests/fixtures/nest2d/feasible_*.json (also used by the CLI tests):
+// their exact bottom-left points and dimensions, both paths.
+TEST_CASE("feasible: fixture problem documents", "[feasible]") {
+  auto load = [](const std::string& name) {
+    const Json j = read_json_file(fixture("nest2d/" + name));
+    FeasibleProblem p;
+    p.sheet = read_shape(j.at("sheet"), NumberModel::decimal, std::nullopt, "sheet");
+    for (size_t i = 0; i < j.at("obstacles").size(); ++i)
+      p.obstacles.push_back(read_shape(j.at("obstacles")[i], NumberModel::decimal, long(i), "obstacles"));
+    p.moving = read_shape(j.at("moving"), NumberModel::decimal, std::nullopt, "moving");
+    p.clearance = read_number(j.at("clearance"), NumberModel::decimal, "clearance");
+    return p;
+  };
+  struct Want {
+    const char* file;
+    const char* bl;
+    int dim;
+  };
+  for (const Want& w : {Want{"feasible_slot.json", "(4,0)", 1}, Want{"feasible_pocket.json", "(4,0)", 0},
+                        Want{"feasible_empty.json", "", -1}, Want{"feasible_clearance_slot.json", "(9/2,1/2)", 1},
+                        Want{"feasible_sheet_hole_frame.json", "(0,0)", 1}}) {
+    INFO(w.file);
+    const FeasibleProblem pr = load(w.file);
+    const FeasibleResult fast = feasible_set(pr), ref = feasible_set_reference(pr);
+    CHECK(same_region(fast.feasible, ref.feasible));
+    CHECK((fast.bottom_left ? str(*fast.bottom_left) : std::string()) == w.bl);
+    CHECK((ref.bottom_left ? str(*ref.bottom_left) : std::string()) == w.bl);
+    CHECK(fast.dimension == w.dim);
+    CHECK(ref.dimension == w.dim);
+  }
 }

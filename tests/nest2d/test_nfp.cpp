@@ -2,6 +2,8 @@
 // against hand-derived values AND the independent arrangement reference (nfp_reference).
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include "packoracle/booleans.hpp"
 #include "packoracle/nest2d.hpp"
 #include "packoracle/predicates.hpp"
@@ -211,4 +213,33 @@ TEST_CASE("non-convex parts with holes on both sides match the reference", "[nfp
   CHECK(!in_overlap_locus(n, P(4, 2)));
   CHECK(!in_overlap_locus(n, P(1, 1)));
   CHECK(!interiors_overlap(a, translated(b, P(1, 1))));
+}
+
+TEST_CASE("ESICUP shapes0 part pairs with cracks: nfp equals the reference", "[corpus][nfp]") {
+  const std::string path = data_root() + "/esicup/instances/spp/shapes0.json";
+  std::ifstream probe(path);
+  if (!probe) {
+    WARN("skipped: " << path << " not found (set PACKORACLE_DATA)");
+    return;
+  }
+  const Json doc = read_json_file(path);
+  std::vector<Polygon> rot;  // part k at quarter turn q is rot[4k + q]
+  for (const Json& it : doc.at("items")) {
+    const Polygon p = make_polygon(read_ring(it.at("shape").at("data"), NumberModel::decimal, "item"), {});
+    for (int q = 0; q < 4; ++q) rot.push_back(rotated_quarter_turns(p, q));
+  }
+  REQUIRE(rot.size() == 16);
+  // the pairs found with a crack edge by a sweep over all (i, every 3rd j); one without cracks
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{{8, 12}, {9, 15}, {11, 12}, {14, 9}, {5, 9}}) {
+    INFO("pair " << i << "," << j);
+    const Nfp n = nfp(rot[i], rot[j]);
+    CHECK(n.crack_edges.size() == (i == 5 ? 0u : 1u));
+    CHECK(n.crack_points.empty());
+    check_against_reference(rot[i], rot[j]);
+    for (const Segment2& s : n.crack_edges) {
+      const Point2 m{(s.a.x + s.b.x) / 2, (s.a.y + s.b.y) / 2};
+      CHECK_FALSE(interiors_overlap(rot[i], translated(rot[j], m)));
+      CHECK(intersection_area(rot[i], translated(rot[j], m)) == 0);
+    }
+  }
 }

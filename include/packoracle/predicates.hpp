@@ -37,6 +37,10 @@ bool segments_cross_properly(const Point2& a0, const Point2& a1, const Point2& b
 // p on the closed segment [s0, s1].
 bool on_segment(const Point2& p, const Point2& s0, const Point2& s1);
 
+// Convex hull of a point set (Andrew's monotone chain, exact): CCW, collinear points dropped.
+// Fewer than 3 distinct points, or all collinear: the distinct extreme points (0, 1 or 2 of them).
+Ring convex_hull(std::vector<Point2> points);
+
 // B ⊆ A as closed sets (B inside A, touching allowed).
 bool contains(const Polygon& a, const Polygon& b);
 

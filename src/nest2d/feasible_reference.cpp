@@ -75,23 +75,7 @@ Region reference_core(const Polygon& sheet, const std::vector<Polygon>& obstacle
   return r;
 }
 
-// Convex hull (Andrew's monotone chain, exact), CCW, collinear points dropped.
-Ring convex_hull(std::vector<Point2> pts) {
-  std::sort(pts.begin(), pts.end(), xy_less);
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  Ring h(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
+
 
 }  // namespace
 

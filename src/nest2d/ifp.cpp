@@ -86,23 +86,7 @@ bool too_big(const Box2& sb, const Box2& bb) {
 }
 
 // strict convex hull of B's outer ring (Andrew's monotone chain)
-Ring hull_vertices(const Polygon& moving) {
-  Ring pts = moving.outer;
-  std::sort(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  Ring hull(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && orientation(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
+Ring hull_vertices(const Polygon& moving) { return convex_hull(moving.outer); }
 
 }  // namespace
 

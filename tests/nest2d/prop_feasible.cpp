@@ -50,20 +50,7 @@ FeasibleProblem gen_instance(int max_obstacles) {
 
 // Convex hull (exact) of a few grid points; nullopt when degenerate.
 std::optional<Polygon> hull_polygon(std::vector<Point2> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return std::nullopt;
-  Ring h(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
+  const Ring h = convex_hull(std::move(pts));
   if (h.size() < 3) return std::nullopt;
   return make_polygon(h, {});
 }

@@ -28,22 +28,7 @@ Polygon scaled(const Polygon& p, const Rational& s) {
   return q;
 }
 
-Polygon convex_hull(const Polygon& p) {
-  Ring pts = p.outer;
-  std::sort(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  Ring h(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return make_polygon(h, {});
-}
+Polygon hull_of(const Polygon& p) { return make_polygon(convex_hull(p.outer), {}); }
 
 std::vector<Point2> probes(const Region& r) {
   std::vector<Point2> out;
@@ -114,7 +99,7 @@ TEST_CASE("ifp: generic complement construction equals the rectangle fast path",
 
 TEST_CASE("ifp_hull equals ifp when the sheet is convex", "[property][ifp]") {
   rc::prop("ifp_hull(S,B) == ifp(S,B) for convex S", [] {
-    const Polygon s = convex_hull(scaled(*gen_star(4, false), 2));
+    const Polygon s = hull_of(scaled(*gen_star(4, false), 2));
     const Polygon b = *gen_polygon(2);
     const Region h = ifp_hull(s, b), r = ifp(s, b);
     RC_TAG(r.empty() ? "empty" : "non-empty");

@@ -254,6 +254,9 @@ void add_feasible(CLI::App& app, Runner& runner) {
       OrderedJson doc = OrderedJson::object();
       doc["feasible"] = to_json(res.feasible);
       doc["bottom_left"] = res.bottom_left ? to_json(*res.bottom_left) : OrderedJson(nullptr);
+      // the double beside the exact value (design card), for display only
+      doc["bottom_left_double"] = res.bottom_left ? OrderedJson::array({to_double(res.bottom_left->x), to_double(res.bottom_left->y)})
+                                                  : OrderedJson(nullptr);
       doc["dimension"] = res.bottom_left ? OrderedJson(res.dimension) : OrderedJson(nullptr);
       doc["exact"] = res.exact;
       doc["clearance"] = to_json(pb.clearance);

@@ -87,7 +87,7 @@ expect_output_contains '"code": "unknown_key"'
 
 # --- feasible: exact-fit pocket -> F is one point, dimension 0, exact bottom-left
 expect_exit 0 feasible "$C2/pocket_problem.json"
-expect_compact '{"feasible":{"faces":[],"edges":[],"points":[["3/10","1/10"]]},"bottom_left":["3/10","1/10"],"dimension":0,"exact":true,"clearance":"0"}'
+expect_compact '{"feasible":{"faces":[],"edges":[],"points":[["3/10","1/10"]]},"bottom_left":["3/10","1/10"],"bottom_left_double":[0.3,0.1],"dimension":0,"exact":true,"clearance":"0"}'
 FEAS1="$OUT"
 run feasible "$C2/pocket_problem.json"
 [ "$OUT" = "$FEAS1" ]; check "feasible output byte-identical on two runs" $?
@@ -95,22 +95,22 @@ run feasible - < "$C2/pocket_problem.json"
 [ "$RC" -eq 0 ] && [ "$OUT" = "$FEAS1" ]; check "feasible PROBLEM from stdin" $?
 # the same file read as binary64: 0.7 − 0.3 < 0.4 in doubles, so the part no longer fits (exit 1)
 expect_exit 1 feasible --numbers binary64 "$C2/pocket_problem.json"
-expect_compact '{"feasible":{"faces":[],"edges":[],"points":[]},"bottom_left":null,"dimension":null,"exact":true,"clearance":"0"}'
+expect_compact '{"feasible":{"faces":[],"edges":[],"points":[]},"bottom_left":null,"bottom_left_double":null,"dimension":null,"exact":true,"clearance":"0"}'
 expect_exit 1 feasible "$C2/pocket_too_small_problem.json"
-expect_compact_contains '"bottom_left":null,"dimension":null'
+expect_compact_contains '"bottom_left":null,"bottom_left_double":null,"dimension":null'
 # corridor of exact height -> a segment, dimension 1
 expect_exit 0 feasible "$C2/corridor_problem.json"
-expect_compact '{"feasible":{"faces":[],"edges":[[["0","0"],["3/2","0"]]],"points":[]},"bottom_left":["0","0"],"dimension":1,"exact":true,"clearance":"0"}'
+expect_compact '{"feasible":{"faces":[],"edges":[[["0","0"],["3/2","0"]]],"points":[]},"bottom_left":["0","0"],"bottom_left_double":[0.0,0.0],"dimension":1,"exact":true,"clearance":"0"}'
 # ring corridor around a sheet hole of exactly the part's width -> the four sides of a square
 expect_exit 0 feasible "$C2/ring_corridor_problem.json"
-expect_compact '{"feasible":{"faces":[],"edges":[[["0","0"],["0","3"]],[["0","0"],["3","0"]],[["0","3"],["3","3"]],[["3","0"],["3","3"]]],"points":[]},"bottom_left":["0","0"],"dimension":1,"exact":true,"clearance":"0"}'
+expect_compact '{"feasible":{"faces":[],"edges":[[["0","0"],["0","3"]],[["0","0"],["3","0"]],[["0","3"],["3","3"]],[["3","0"],["3","3"]]],"points":[]},"bottom_left":["0","0"],"bottom_left_double":[0.0,0.0],"dimension":1,"exact":true,"clearance":"0"}'
 # wider ring -> one face with a hole, dimension 2 ("obstacles" omitted = none)
 expect_exit 0 feasible "$C2/ring_face_problem.json"
 expect_compact_contains '"faces":[{"outer":[["0","0"],["7/2","0"],["7/2","7/2"],["0","7/2"]],"holes":[[["1/2","1/2"],'
-expect_compact_contains '"bottom_left":["0","0"],"dimension":2,'
+expect_compact_contains '"bottom_left":["0","0"],"bottom_left_double":[0.0,0.0],"dimension":2,'
 # clearance 1/2 is echoed; the part keeps 1/2 from the sheet boundary and from the obstacle
 expect_exit 0 feasible "$C2/clearance_problem.json"
-expect_compact_contains '"bottom_left":["3/2","1/2"],"dimension":2,'
+expect_compact_contains '"bottom_left":["3/2","1/2"],"bottom_left_double":[1.5,0.5],"dimension":2,'
 expect_compact_contains '"clearance":"1/2"}'
 expect_exit 0 feasible "$C2/pocket_problem.json" --svg "$TMP2D/feasible.svg"
 grep -q 'bottom-left (3/10, 1/10)' "$TMP2D/feasible.svg" && grep -q 'id="layer-obstacles"' "$TMP2D/feasible.svg"

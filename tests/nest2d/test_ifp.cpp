@@ -191,7 +191,8 @@ TEST_CASE("ifp_hull equals its arrangement reference, including lower-dimensiona
   CHECK(same_region(ifp_hull(concave, notched), detail::ifp_hull_reference(concave, notched)));
 }
 
-TEST_CASE("ifp_hull on the input that crashes classify_arrangement", "[ifp]") {
+// Regression: this input made classify_arrangement overflow the stack (CGAL landmark point location).
+TEST_CASE("ifp_hull on the input that crashed classify_arrangement", "[ifp]") {
   const Json doc = read_json_file(fixture("nest2d/ifp_hull_classify_crash.json"));
   const Polygon s = read_shape(doc.at("sheet"), NumberModel::decimal, std::nullopt, "sheet");
   const Polygon b = read_shape(doc.at("moving"), NumberModel::decimal, std::nullopt, "moving");
@@ -204,4 +205,5 @@ TEST_CASE("ifp_hull on the input that crashes classify_arrangement", "[ifp]") {
     }
   for (const Polygon& f : r.faces)
     for (const Point2& v : f.outer) CHECK(contains(s, translated(b, v)));
+  CHECK(same_region(h, detail::ifp_hull_reference(s, b)));
 }

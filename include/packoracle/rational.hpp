@@ -41,6 +41,9 @@ inline Rational ratio(long p, long q) {
   return r;
 }
 
+// x − m·⌊x/m⌋, exactly: in [0, m) for m > 0 (angles in degrees: floor_mod(θ, 360)).
+Rational floor_mod(const Rational& x, const Rational& m);
+
 // Canonical text: "n" for integers, "p/q" reduced otherwise (q > 0).
 std::string to_string(const Rational& x);
 // The double nearest to x (for display only, beside the exact text).

@@ -10,15 +10,7 @@
 
 namespace packoracle::certify {
 
-Rational reduce_degrees(const Rational& deg) {
-  // θ − 360·⌊θ/360⌋ exactly
-  Rational q = deg / 360;
-  mpz_class f;
-  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
-  Rational r = deg - Rational(f) * 360;
-  r.canonicalize();
-  return r;
-}
+Rational reduce_degrees(const Rational& deg) { return floor_mod(deg, 360); }
 
 namespace {
 

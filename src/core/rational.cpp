@@ -144,6 +144,15 @@ Rational apply_number_model(const Rational& x, NumberModel model) {
   return out;
 }
 
+Rational floor_mod(const Rational& x, const Rational& m) {
+  const Rational q = x / m;
+  mpz_class f;
+  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+  Rational r = x - Rational(f) * m;
+  r.canonicalize();
+  return r;
+}
+
 std::string to_string(const Rational& x) {
   if (x.get_den() == 1) return x.get_num().get_str();
   return x.get_num().get_str() + "/" + x.get_den().get_str();

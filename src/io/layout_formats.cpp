@@ -15,15 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// θ mod 360 in [0, 360) (kept local: the core library does not link the certify layer)
-Rational mod360(const Rational& deg) {
-  Rational q = deg / 360;
-  mpz_class f;
-  mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
-  Rational r = deg - Rational(f) * 360;
-  r.canonicalize();
-  return r;
-}
+// θ mod 360 in [0, 360)
+Rational mod360(const Rational& deg) { return floor_mod(deg, 360); }
 
 std::string number_text(const Json& v) {
   if (v.is_string()) return v.get<std::string>();

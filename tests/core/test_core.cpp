@@ -84,3 +84,10 @@ TEST_CASE("errors carry code, item and vertex", "[core]") {
   CHECK(exit_code_for(ErrorCode::resource_limit) == ExitCode::undecided);
   CHECK(exit_code_for(ErrorCode::zero_area) == ExitCode::invalid_input);
 }
+
+TEST_CASE("floor_mod reduces angles exactly", "[core]") {
+  CHECK(floor_mod(Q("-90"), 360) == 270);
+  CHECK(floor_mod(Q("-180"), 360) == 180);
+  CHECK(floor_mod(Q("720"), 360) == 0);
+  CHECK(to_string(floor_mod(Q("-0.5"), 360)) == "719/2");
+}

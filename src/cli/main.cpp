@@ -1,6 +1,9 @@
 // packoracle — command-line entry point. Exit codes (issue #2): 0 ok, 1 negative answer,
 // 2 usage, 3 invalid input, 4 undecided, 70 internal.
+#include <chrono>
+#include <cstdio>
 #include <iostream>
+#include <thread>
 
 #include "packoracle/json_io.hpp"
 #include "src/cli/commands.hpp"
@@ -28,6 +31,10 @@ int main(int argc, char** argv) {
   CLI::App app{"packoracle: exact-arithmetic oracle for irregular 2D nesting and 3D stone packing"};
   app.set_version_flag("--version", std::string("packoracle ") + PACKORACLE_VERSION);
   app.require_subcommand(1);
+  double time_limit = 0;
+  app.add_option("--time-limit", time_limit,
+                 "Give up after SECONDS of wall time: print an undecided document and exit 4 (never a hang)")
+      ->check(CLI::NonNegativeNumber);
   cli::Runner runner;
   cli::add_validate_command(app, runner);
   cli::add_geometry2d_commands(app, runner);
@@ -38,6 +45,25 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : static_cast<int>(ExitCode::usage);
+  }
+  if (time_limit > 0) {
+    // Resource limit (design card): a watchdog answers "undecided" instead of letting a run hang.
+    std::thread([time_limit] {
+      std::this_thread::sleep_for(std::chrono::duration<double>(time_limit));
+      OrderedJson doc = OrderedJson::object();
+      doc["verdict"] = "undecided";
+      OrderedJson err = OrderedJson::object();
+      err["code"] = to_string(ErrorCode::resource_limit);
+      err["message"] = "time limit of " + std::to_string(time_limit) + " s reached";
+      err["item"] = nullptr;
+      err["vertex"] = nullptr;
+      doc["error"] = std::move(err);
+      const std::string text = dump(doc);
+      std::fwrite(text.data(), 1, text.size(), stdout);
+      std::fflush(stdout);
+      std::fputs("packoracle: undecided: time limit reached\n", stderr);
+      std::_Exit(static_cast<int>(ExitCode::undecided));
+    }).detach();
   }
   try {
     return static_cast<int>(runner.action ? runner.action() : ExitCode::usage);

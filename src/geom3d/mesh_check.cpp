@@ -389,17 +389,19 @@ MeshReport check_mesh(const Mesh& m, const MeshCheckOptions& opt) {
   else if (orient_err) r.error = orient_err;
   else if (selfx_err) r.error = selfx_err;
   else if (inward_err) r.error = inward_err;
+  // --require-simple: the solid's own defects first (genus, shells), then stray vertices, so each
+  // stones3d edge case gets its specific error (issue #4).
+  else if (opt.require_simple && r.genus && *r.genus != 0)
+    r.error = Error(ErrorCode::mesh_genus, "the surface has genus " + std::to_string(*r.genus) + " (a simple stone has 0)");
+  else if (opt.require_simple && r.components != 1)
+    r.error = Error(ErrorCode::mesh_multiple_components,
+                    "the mesh has " + std::to_string(r.components) + " components (a simple stone has one)",
+                    first_face.size() > 1 ? std::optional<long>(first_face[1]) : std::nullopt);
   else if (opt.require_simple && r.unused_vertices > 0)
     r.error = Error(ErrorCode::mesh_unused_vertices,
                     std::to_string(r.unused_vertices) + " vertices are not used by any face (first: " +
                         std::to_string(r.first_unused_vertices[0]) + ")",
                     std::nullopt, r.first_unused_vertices[0]);
-  else if (opt.require_simple && r.components != 1)
-    r.error = Error(ErrorCode::mesh_multiple_components,
-                    "the mesh has " + std::to_string(r.components) + " components (a simple stone has one)",
-                    first_face.size() > 1 ? std::optional<long>(first_face[1]) : std::nullopt);
-  else if (opt.require_simple && r.genus && *r.genus != 0)
-    r.error = Error(ErrorCode::mesh_genus, "the surface has genus " + std::to_string(*r.genus) + " (a simple stone has 0)");
   r.valid = !r.error.has_value();
   return r;
 }

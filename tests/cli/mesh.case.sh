@@ -79,6 +79,10 @@ if [ -d "$D/stones3d/edge_cases" ]; then
   expect_output_contains '"self_intersections_nonadjacent": 725'
   expect_exit 0 mesh-check "$D/stones3d/edge_cases/epfl_ex19_stone_054_genus2.obj"
   expect_output_contains '"genus": 2'
+  expect_exit 3 mesh-check --require-simple "$D/stones3d/edge_cases/epfl_ex19_stone_054_genus2.obj"
+  expect_output_contains '"code": "mesh_genus"'
+  expect_exit 3 mesh-check --require-simple "$D/stones3d/edge_cases/epfl_ex19_stone_106_two_shells.obj"
+  expect_output_contains '"code": "mesh_multiple_components"'
   expect_exit 3 mesh-check --require-simple "$D/stones3d/edge_cases/epfl_ex19_stone_066_unused_vertices.obj"
   expect_output_contains '"code": "mesh_unused_vertices"'
   expect_exit 0 mesh-check "$D/eth1100_subset/0000.obj"

@@ -98,7 +98,7 @@ TEST_CASE("stones3d edge cases: each gets its specific result", "[corpus][mesh]"
     CHECK(r.unused_vertices == 6);
     const MeshReport s = check_mesh(m, simple);
     REQUIRE(s.error);
-    CHECK(s.error->code() == ErrorCode::mesh_unused_vertices);  // checked before the genus
+    CHECK(s.error->code() == ErrorCode::mesh_genus);  // its specific defect comes before the stray vertices
     const MeshReport g = check_mesh(compact(m), simple);
     REQUIRE(g.error);
     CHECK(g.error->code() == ErrorCode::mesh_genus);
@@ -113,10 +113,10 @@ TEST_CASE("stones3d edge cases: each gets its specific result", "[corpus][mesh]"
     CHECK(r.genus == std::optional<long>(0));
     CHECK(r.unused_vertices == 4);
     CHECK(sgn(r.component_volumes.at(1)) < 0);
-    // unused vertices are checked first; without them the next error is the component count
+    // the component count is its specific defect (checked before the stray vertices)
     MeshReport s = check_mesh(m, simple);
     REQUIRE(s.error);
-    CHECK(s.error->code() == ErrorCode::mesh_unused_vertices);
+    CHECK(s.error->code() == ErrorCode::mesh_multiple_components);
     s = check_mesh(compact(m), simple);
     REQUIRE(s.error);
     CHECK(s.error->code() == ErrorCode::mesh_multiple_components);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
@@ -140,7 +141,12 @@ constexpr double kU = 1.1102230246251565e-16;  // 2^-53
 struct DPt {
   const Point2* p;
   double x, y, ex, ey;
+  const Point2* off = nullptr;  // when set, the exact point is *p + *off (translated lazily)
 };
+// The exact point, built only when a filter fails (translating the moving part eagerly for every
+// probe dominated the cost on large parts).
+inline Rational exact_x(const DPt& d) { return d.off ? Rational(d.p->x + d.off->x) : d.p->x; }
+inline Rational exact_y(const DPt& d) { return d.off ? Rational(d.p->y + d.off->y) : d.p->y; }
 DPt dpt(const Point2& q) {
   const double x = q.x.get_d(), y = q.y.get_d();
   return {&q, x, y, 2 * kU * std::fabs(x) + 1e-300, 2 * kU * std::fabs(y) + 1e-300};
@@ -156,28 +162,32 @@ int orient_f(const DPt& a, const DPt& b, const DPt& c) {
     if (det > bound) return 1;
     if (det < -bound) return -1;
   }
-  return orientation(*a.p, *b.p, *c.p);
+  if (!a.off && !b.off && !c.off) return orientation(*a.p, *b.p, *c.p);
+  return orientation({exact_x(a), exact_y(a)}, {exact_x(b), exact_y(b)}, {exact_x(c), exact_y(c)});
 }
 // sign of u − v for approximations a ± ea, b ± eb of the exact values
-int cmp_f(double a, double ea, double b, double eb, const Rational& u, const Rational& v) {
-  const double d = a - b, bound = (ea + eb + kU * std::fabs(d)) * 1.0001 + 1e-300;
+// sign of a.y − q.y from the approximations, exact when the filter cannot tell
+int cmp_y(const DPt& a, const DPt& q) {
+  const double d = a.y - q.y, bound = (a.ey + q.ey + kU * std::fabs(d)) * 1.0001 + 1e-300;
   if (d > bound) return 1;
   if (d < -bound) return -1;
-  return cmp(u, v);
+  return cmp(exact_y(a), exact_y(q));
 }
 Location locate_ring_f(const DPt& q, const std::vector<DPt>& r) {
   int winding = 0;
   for (size_t i = 0; i < r.size(); ++i) {
     const DPt& a = r[i];
     const DPt& b = r[(i + 1) % r.size()];
-    const int ay = cmp_f(a.y, a.ey, q.y, q.ey, a.p->y, q.p->y), by = cmp_f(b.y, b.ey, q.y, q.ey, b.p->y, q.p->y);
+    const int ay = cmp_y(a, q), by = cmp_y(b, q);
     if (ay > 0 && by > 0) continue;
     if (ay < 0 && by < 0) {
       continue;
     }
     const int o = orient_f(a, b, q);
-    if (o == 0 && std::min(a.p->x, b.p->x) <= q.p->x && q.p->x <= std::max(a.p->x, b.p->x) && ay * by <= 0)
-      return Location::boundary;
+    if (o == 0 && ay * by <= 0) {
+      const Rational ax = exact_x(a), bx = exact_x(b), qx = exact_x(q);
+      if (std::min(ax, bx) <= qx && qx <= std::max(ax, bx)) return Location::boundary;
+    }
     if (ay <= 0) {
       if (by > 0 && o > 0) ++winding;
     } else if (by <= 0 && o < 0) {
@@ -227,11 +237,23 @@ struct FixedSet {
   const std::vector<Polygon>* polys;
   std::vector<DPoly> d;
   const Polygon* moving;
-  DPoly dm;  // the moving polygon at the origin
+  DPoly dm;                                // the moving polygon at the origin
+  std::vector<std::vector<Point2>> mids;   // exact edge midpoints of the moving rings, at the origin
 };
 
 FixedSet make_fixed_set(const std::vector<Polygon>& fixed, const Polygon& moving) {
-  FixedSet fs{&fixed, {}, &moving, make_dpoly(moving)};
+  FixedSet fs{&fixed, {}, &moving, make_dpoly(moving), {}};
+  auto ring_mids = [&](const Ring& r) {
+    std::vector<Point2> m;
+    for (size_t i = 0; i < r.size(); ++i) {
+      const Point2& a = r[i];
+      const Point2& b = r[(i + 1) % r.size()];
+      m.push_back({(a.x + b.x) / 2, (a.y + b.y) / 2});
+    }
+    fs.mids.push_back(std::move(m));
+  };
+  ring_mids(moving.outer);
+  for (const Ring& h : moving.holes) ring_mids(h);
   for (const Polygon& p : fixed) fs.d.push_back(make_dpoly(p));
   return fs;
 }
@@ -259,7 +281,6 @@ thread_local size_t g_fallbacks = 0;  // full direct tests (stats only)
 // int(fixed_k) ∩ int(moving + p) ≠ ∅ for some k? Certificates first (a proper edge crossing; a
 // vertex or edge midpoint strictly inside the other polygon), then the full direct predicate.
 bool overlaps_fast(const FixedSet& fs, const Point2& p) {
-  const Polygon moved = translated(*fs.moving, p);
   const double px = p.x.get_d(), py = p.y.get_d();
   DPoly dm;
   {
@@ -269,21 +290,29 @@ bool overlaps_fast(const FixedSet& fs, const Point2& p) {
       for (size_t i = 0; i < r.size(); ++i) {
         const double x = base[i].x + px, y = base[i].y + py;
         v.push_back({&r[i], x, y, base[i].ex + 2 * kU * std::fabs(px) + kU * std::fabs(x) + 1e-300,
-                     base[i].ey + 2 * kU * std::fabs(py) + kU * std::fabs(y) + 1e-300});
+                     base[i].ey + 2 * kU * std::fabs(py) + kU * std::fabs(y) + 1e-300, &p});
       }
       dm.rings.push_back(std::move(v));
     };
-    ring(moved.outer, fs.dm.rings[0]);
-    for (size_t h = 0; h < moved.holes.size(); ++h) ring(moved.holes[h], fs.dm.rings[h + 1]);
+    ring(fs.moving->outer, fs.dm.rings[0]);
+    for (size_t h = 0; h < fs.moving->holes.size(); ++h) ring(fs.moving->holes[h], fs.dm.rings[h + 1]);
     dm.box = dpt_box(dm.rings[0][0], dm.rings[0][0]);
     for (const DPt& q : dm.rings[0]) {
       const DBox b = dpt_box(q, q);
       dm.box = {std::min(dm.box.x0, b.x0), std::min(dm.box.y0, b.y0), std::max(dm.box.x1, b.x1), std::max(dm.box.y1, b.y1)};
     }
   }
-  std::vector<std::pair<std::pair<const DPt*, const DPt*>, DBox>> medges;
-  for (const auto& r : dm.rings)
-    for (size_t i = 0; i < r.size(); ++i) medges.push_back({{&r[i], &r[(i + 1) % r.size()]}, dpt_box(r[i], r[(i + 1) % r.size()])});
+  struct MEdge {
+    const DPt *a, *b;
+    DBox box;
+    const Point2* mid;  // exact midpoint at the origin (translated lazily by p)
+  };
+  std::vector<MEdge> medges;
+  for (size_t ri = 0; ri < dm.rings.size(); ++ri) {
+    const auto& r = dm.rings[ri];
+    for (size_t i = 0; i < r.size(); ++i)
+      medges.push_back({&r[i], &r[(i + 1) % r.size()], dpt_box(r[i], r[(i + 1) % r.size()]), &fs.mids[ri][i]});
+  }
   for (size_t k = 0; k < fs.d.size(); ++k) {
     const DPoly& f = fs.d[k];
     if (!dbox_meet(f.box, dm.box)) continue;
@@ -292,11 +321,11 @@ bool overlaps_fast(const FixedSet& fs, const Point2& p) {
         const DPt &a = r[i], &b = r[(i + 1) % r.size()];
         const DBox eb = dpt_box(a, b);
         if (!dbox_meet(eb, dm.box)) continue;
-        for (const auto& [m, mb] : medges) {
-          if (!dbox_meet(eb, mb)) continue;
-          const int o1 = orient_f(a, b, *m.first), o2 = orient_f(a, b, *m.second);
+        for (const MEdge& m : medges) {
+          if (!dbox_meet(eb, m.box)) continue;
+          const int o1 = orient_f(a, b, *m.a), o2 = orient_f(a, b, *m.b);
           if (o1 * o2 >= 0) continue;
-          const int o3 = orient_f(*m.first, *m.second, a), o4 = orient_f(*m.first, *m.second, b);
+          const int o3 = orient_f(*m.a, *m.b, a), o4 = orient_f(*m.a, *m.b, b);
           if (o3 * o4 < 0) return true;
         }
       }
@@ -307,22 +336,23 @@ bool overlaps_fast(const FixedSet& fs, const Point2& p) {
     for (const auto& r : dm.rings)
       for (const DPt& q : r)
         if (locate_f(q, f) == Location::inside) return true;
-    for (const auto& [m, mb] : medges) {
-      if (!dbox_meet(mb, f.box)) continue;
-      const Point2 mid{(m.first->p->x + m.second->p->x) / 2, (m.first->p->y + m.second->p->y) / 2};
-      const double x = (m.first->x + m.second->x) / 2, y = (m.first->y + m.second->y) / 2;
-      const DPt q{&mid, x, y, (m.first->ex + m.second->ex) / 2 + kU * std::fabs(x) + 1e-300,
-                  (m.first->ey + m.second->ey) / 2 + kU * std::fabs(y) + 1e-300};
+    for (const MEdge& m : medges) {
+      if (!dbox_meet(m.box, f.box)) continue;
+      const double x = (m.a->x + m.b->x) / 2, y = (m.a->y + m.b->y) / 2;
+      const DPt q{m.mid, x, y, (m.a->ex + m.b->ex) / 2 + kU * std::fabs(x) + 1e-300,
+                  (m.a->ey + m.b->ey) / 2 + kU * std::fabs(y) + 1e-300, &p};
       if (locate_f(q, f) == Location::inside) return true;
     }
     for (const auto& r : f.rings)
       for (const DPt& q : r)
         if (locate_f(q, dm) == Location::inside) return true;
   }
+  std::optional<Polygon> moved;  // the exact translate, only for the full direct test
   for (size_t k = 0; k < fs.d.size(); ++k) {
     if (!dbox_meet(fs.d[k].box, dm.box)) continue;
     ++g_fallbacks;
-    if (interiors_overlap((*fs.polys)[k], moved)) return true;
+    if (!moved) moved = translated(*fs.moving, p);
+    if (interiors_overlap((*fs.polys)[k], *moved)) return true;
   }
   return false;
 }

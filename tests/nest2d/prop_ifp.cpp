@@ -13,6 +13,7 @@
 #include "packoracle/predicates.hpp"
 #include "src/nest2d/nest_internal.hpp"
 #include "tests/nest2d/prop_nfp_gen.hpp"
+#include "tests/nest2d/region_compare.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;
@@ -53,15 +54,6 @@ std::vector<Point2> probes(const Region& r) {
   return out;
 }
 
-bool same_region(Region a, Region b) {
-  canonicalize(a);
-  canonicalize(b);
-  if (!difference(a.faces, b.faces).empty() || !difference(b.faces, a.faces).empty()) return false;
-  if (a.edges.size() != b.edges.size() || a.points != b.points) return false;
-  for (size_t i = 0; i < a.edges.size(); ++i)
-    if (a.edges[i].a != b.edges[i].a || a.edges[i].b != b.edges[i].b) return false;
-  return true;
-}
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include "packoracle/nest2d.hpp"
 #include "packoracle/predicates.hpp"
 #include "packoracle/region.hpp"
+#include "tests/nest2d/region_compare.hpp"
 #include "tests/test_support.hpp"
 
 namespace packoracle::test {
@@ -30,19 +31,6 @@ inline std::string str(const Region& r) {
   o << " points:";
   for (const Point2& p : r.points) o << " " << str(p);
   return o.str();
-}
-
-// Same closed set: faces by exact symmetric difference = ∅ (Booleans), edges and points exactly
-// (both regions are in canonical form, see detail::finish_region).
-inline bool same_region(const Region& a, const Region& b) {
-  if (a.edges.size() != b.edges.size() || a.points.size() != b.points.size()) return false;
-  for (size_t i = 0; i < a.edges.size(); ++i)
-    if (a.edges[i].a != b.edges[i].a || a.edges[i].b != b.edges[i].b) return false;
-  for (size_t i = 0; i < a.points.size(); ++i)
-    if (a.points[i] != b.points[i]) return false;
-  if (a.faces.empty() != b.faces.empty()) return false;
-  if (a.faces.empty()) return true;
-  return difference(a.faces, b.faces).empty() && difference(b.faces, a.faces).empty();
 }
 
 inline Polygon poly(std::initializer_list<std::pair<long, long>> pts, std::vector<Ring> holes = {}) {

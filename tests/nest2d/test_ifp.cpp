@@ -8,6 +8,7 @@
 #include "packoracle/nest2d.hpp"
 #include "packoracle/predicates.hpp"
 #include "src/nest2d/nest_internal.hpp"
+#include "tests/nest2d/region_compare.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;
@@ -17,15 +18,6 @@ namespace {
 
 Polygon poly(Ring outer, std::vector<Ring> holes = {}) { return make_polygon(std::move(outer), std::move(holes)); }
 
-bool same_region(Region a, Region b) {
-  canonicalize(a);
-  canonicalize(b);
-  if (!difference(a.faces, b.faces).empty() || !difference(b.faces, a.faces).empty()) return false;
-  if (a.edges.size() != b.edges.size() || a.points != b.points) return false;
-  for (size_t i = 0; i < a.edges.size(); ++i)
-    if (a.edges[i].a != b.edges[i].a || a.edges[i].b != b.edges[i].b) return false;
-  return true;
-}
 
 // p ∈ region ⟺ B+p ⊆ S, at p
 void check_point(const Region& r, const Polygon& s, const Polygon& b, const Point2& p, bool expected) {

@@ -6,6 +6,7 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "packoracle/shape.hpp"
@@ -27,6 +28,30 @@ constexpr std::size_t kMaxSmtLayoutItems = 20;
 // Output is deterministic (byte-identical for the same input).
 // Throws Error(invalid_argument) for more than kMaxSmtLayoutItems items, or for a polygon whose
 // edges cross inside a slab (it was not validated).
-std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>& placed_items);
+//
+// `extras` (issue #14): the other checks of the verdict that keep the problem exact. Forbidden
+// zones: item i's interior must not meet zone z's interior (an open set again, so the slab
+// argument still holds). Counting checks (demand, stock, orientation) are emitted as ground
+// arithmetic facts over the numbers of the layout, so `unsat` ⇔ feasible still holds. Spacing,
+// margin and forbidden touching are NOT encodable this way (closed or quadratic conditions): the
+// CLI refuses them with --emit-smt (usage error).
+struct SmtLayoutExtras {
+  std::vector<Polygon> zones;                               // at their final positions
+  std::vector<std::pair<std::size_t, std::size_t>> forbidden;  // (item index, zone index)
+  struct Count {
+    std::string what;  // e.g. "demand of item 3" (an SMT comment)
+    long placed = 0, required = 0;
+    bool at_most = false;  // placed <= required, else placed = required
+  };
+  std::vector<Count> counts;
+  struct Orientation {
+    std::size_t item = 0;
+    Rational rotation;              // reduced to [0, 360)
+    std::vector<Rational> allowed;  // reduced to [0, 360)
+  };
+  std::vector<Orientation> orientations;
+};
+std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>& placed_items,
+                            const SmtLayoutExtras& extras = {});
 
 }  // namespace packoracle

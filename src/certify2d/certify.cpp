@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 
+#include <mpfr.h>
+
 #include "packoracle/booleans.hpp"
 #include "packoracle/certify2d.hpp"
 #include "packoracle/error.hpp"
@@ -27,20 +29,59 @@ const char* to_string(Verdict v) {
   return "?";
 }
 
-Point2 interior_point_of(const Polygon& p) {
-  const Ring& r = p.outer;
-  for (size_t i = 0; i < r.size(); ++i) {
-    const Point2& a = r[i];
-    const Point2& b = r[(i + 1) % r.size()];
-    const Point2 m{(a.x + b.x) / 2, (a.y + b.y) / 2};
-    const Rational nx = -(b.y - a.y), ny = b.x - a.x;  // left normal: inward for a CCW outer ring
-    Rational t(1, 2);
-    for (int k = 0; k < 400; ++k, t /= 2) {
-      const Point2 c{m.x + t * nx, m.y + t * ny};
-      if (locate(c, p) == Location::inside) return c;
+namespace {
+
+// Sorted distinct vertex y-coordinates over all rings.
+std::vector<Rational> vertex_ys(const Polygon& p) {
+  std::vector<Rational> ys;
+  for (const Point2& v : p.outer) ys.push_back(v.y);
+  for (const Ring& h : p.holes)
+    for (const Point2& v : h) ys.push_back(v.y);
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  return ys;
+}
+
+// Sorted x of the crossings of the line y = y0 with every edge (all rings); y0 is no vertex y, so
+// every crossing is transversal and, the rings being simple and disjoint, the x's are distinct.
+std::vector<Rational> crossings(const Polygon& p, const Rational& y0) {
+  std::vector<Rational> xs;
+  auto ring = [&](const Ring& r) {
+    for (size_t i = 0; i < r.size(); ++i) {
+      const Point2 &a = r[i], &b = r[(i + 1) % r.size()];
+      if ((a.y < y0) != (b.y < y0)) xs.push_back(a.x + (b.x - a.x) * (y0 - a.y) / (b.y - a.y));
+    }
+  };
+  ring(p.outer);
+  for (const Ring& h : p.holes) ring(h);
+  std::sort(xs.begin(), xs.end());
+  return xs;
+}
+
+// The candidate interior points: on the middle line of each slab between consecutive vertex
+// y's, the midpoint of each interval (x_{2m}, x_{2m+1}) — strictly inside by the even-odd rule.
+// Exact, no iteration cap (issue #14 item 7). `first_only`: the first candidate only.
+std::vector<Point2> interior_candidates(const Polygon& p, bool first_only) {
+  const std::vector<Rational> ys = vertex_ys(p);
+  std::vector<Point2> out;
+  for (size_t k = 0; k + 1 < ys.size(); ++k) {
+    const Rational y0 = (ys[k] + ys[k + 1]) / 2;
+    const std::vector<Rational> xs = crossings(p, y0);
+    if (xs.size() % 2 != 0) throw Error(ErrorCode::internal, "interior_point_of: odd number of crossings");
+    for (size_t m = 0; m + 1 < xs.size(); m += 2) {
+      out.push_back({(xs[m] + xs[m + 1]) / 2, y0});
+      if (first_only) return out;
     }
   }
-  throw Error(ErrorCode::internal, "interior_point_of: no interior point found");
+  return out;
+}
+
+}  // namespace
+
+Point2 interior_point_of(const Polygon& p) {
+  const std::vector<Point2> c = interior_candidates(p, true);
+  if (c.empty()) throw Error(ErrorCode::internal, "interior_point_of: polygon without area");
+  return c[0];
 }
 
 namespace {
@@ -55,6 +96,18 @@ Rational boundary_distance2(const Point2& w, const Polygon& p) {
   };
   ring(p.outer);
   for (const Ring& h : p.holes) ring(h);
+  return *best;
+}
+
+// The interior candidate farthest from the boundary of p (first of equals: deterministic).
+Point2 deepest_interior_point(const Polygon& p) {
+  std::optional<Point2> best;
+  Rational best_d2 = -1;
+  for (const Point2& c : interior_candidates(p, false)) {
+    const Rational d2 = boundary_distance2(c, p);
+    if (d2 > best_d2) best_d2 = d2, best = c;
+  }
+  if (!best) throw Error(ErrorCode::internal, "interior_point_of: polygon without area");
   return *best;
 }
 
@@ -90,8 +143,70 @@ Polygon ring_polygon(const Ring& r) {
 OrderedJson point_json(const Point2& p) { return to_json(p); }
 OrderedJson point_double(const Point2& p) { return OrderedJson::array({to_double(p.x), to_double(p.y)}); }
 
+// --- enclosures of figures measured on midpoint polygons (issue #14 item 1; §3) -----------------
+// The true item A' is the image of the midpoint polygon A under a map moving no point more than
+// r, so A Δ A' lies within distance r of ∂A; its area is at most Σ over the edges of the stadium
+// area 2r·len + πr² ≤ 2r(|dx| + |dy|) + 4r². Areas of A' ∩ X, A' \ X, unions then lie within that
+// slack of the midpoint figure; distances within r (Hausdorff distance of A and A' is ≤ r).
+struct Encl {
+  Rational lo, hi;
+};
+
+Rational boundary_band_area(const Polygon& p, const Rational& r) {
+  Rational s = 0;
+  auto ring = [&](const Ring& q) {
+    for (size_t i = 0; i < q.size(); ++i) {
+      const Point2 &a = q[i], &b = q[(i + 1) % q.size()];
+      s += 2 * r * (abs(b.x - a.x) + abs(b.y - a.y)) + 4 * r * r;
+    }
+  };
+  ring(p.outer);
+  for (const Ring& h : p.holes) ring(h);
+  return s;
+}
+
+// True area in [a − slack, a + slack] ∩ [0, cap].
+Encl area_encl(const Rational& a, const Rational& slack, const Rational& cap) {
+  Encl e{a - slack, a + slack};
+  if (e.lo < 0) e.lo = 0;
+  if (e.hi > cap) e.hi = cap;
+  return e;
+}
+
+// d2 = squared distance on midpoint polygons, R = sum of the radii: the true distance is in
+// [√d2 − R, √d2 + R]; √d2 is enclosed with MPFR directed rounding (dyadic endpoints).
+Encl dist2_encl(const Rational& d2, const Rational& R, int bits) {
+  const mpfr_prec_t prec = bits + 64;
+  mpfr_t lo, hi;
+  mpfr_init2(lo, prec);
+  mpfr_init2(hi, prec);
+  mpfr_set_q(lo, d2.get_mpq_t(), MPFR_RNDD);
+  mpfr_sqrt(lo, lo, MPFR_RNDD);
+  mpfr_set_q(hi, d2.get_mpq_t(), MPFR_RNDU);
+  mpfr_sqrt(hi, hi, MPFR_RNDU);
+  Rational dlo, dhi;
+  mpfr_get_q(dlo.get_mpq_t(), lo);
+  mpfr_get_q(dhi.get_mpq_t(), hi);
+  mpfr_clear(lo);
+  mpfr_clear(hi);
+  dlo -= R;
+  if (dlo < 0) dlo = 0;
+  dhi += R;
+  return {dlo * dlo, dhi * dhi};
+}
+
+OrderedJson encl_json(const Encl& e) {
+  OrderedJson j = OrderedJson::object();
+  j["lower"] = to_json(e.lo);
+  j["upper"] = to_json(e.hi);
+  j["lower_double"] = to_double(e.lo);
+  j["upper_double"] = to_double(e.hi);
+  return j;
+}
+
 struct Placed {
   PlacedShape ps;
+  Rational slack = 0;  // area slack of the midpoint polygon (0 when exact)
   FPoly f;  // of ps.polygon (used only when exact)
   FBox box;  // conservative, grown by the radius
   Rational area;
@@ -209,6 +324,7 @@ Report certify(const Layout& L, const Options& opt) {
         rotations.push_back(std::move(r));
       }
     }
+    if (!P[i].ps.exact) P[i].slack = boundary_band_area(P[i].ps.polygon, P[i].ps.radius);
     P[i].f = detail::make_fpoly(P[i].ps.polygon);
     P[i].box = grow(P[i].f.box, P[i].ps.exact ? 0.0 : up(P[i].ps.radius));
     rep.figure.placed.push_back(P[i].ps.polygon);
@@ -317,7 +433,7 @@ Report certify(const Layout& L, const Options& opt) {
         out_area += a;
         if (a > best_area) best_area = a, best = &q;
       }
-      if (best) w = interior_point_of(*best);
+      if (best) w = exact ? interior_point_of(*best) : deepest_interior_point(*best);
       bool decided = inside == no;
       if (!exact && w && locate(*w, c.outer) == Location::outside && boundary_distance2(*w, A) > r * r)
         decided = true;  // the witness stays interior to the item for every rotation in the enclosure
@@ -331,9 +447,12 @@ Report certify(const Layout& L, const Options& opt) {
         v["item"] = static_cast<long>(i);
         v["item_id"] = P[i].id;
         if (L.kind == LayoutKind::bins) v["bin"] = static_cast<long>(L.placements[i].container);
-        v["area_outside"] = to_json(out_area);
-        v["area_outside_double"] = to_double(out_area);
-        if (!exact) v["area_model"] = "midpoint rotation of the enclosure";
+        if (exact) {
+          v["area_outside"] = to_json(out_area);
+          v["area_outside_double"] = to_double(out_area);
+        } else {
+          v["area_outside_enclosure"] = encl_json(area_encl(out_area, P[i].slack, P[i].area));
+        }
         v["witness"] = point_json(*w);
         v["witness_double"] = point_double(*w);
         for (const Polygon& q : pieces) rep.figure.outside_regions.push_back(q);
@@ -387,8 +506,12 @@ Report certify(const Layout& L, const Options& opt) {
         v["item"] = static_cast<long>(i);
         v["item_id"] = P[i].id;
         v["hole"] = static_cast<long>(h);
-        v["area"] = to_json(a);
-        v["area_double"] = to_double(a);
+        if (exact) {
+          v["area"] = to_json(a);
+          v["area_double"] = to_double(a);
+        } else {
+          v["area_enclosure"] = encl_json(area_encl(a, P[i].slack, P[i].area));
+        }
         v["witness"] = point_json(*w);
         v["witness_double"] = point_double(*w);
         for (const Polygon& q : pieces) rep.figure.outside_regions.push_back(q);
@@ -437,8 +560,12 @@ Report certify(const Layout& L, const Options& opt) {
         v["zone"] = static_cast<long>(z);
         v["zone_quality"] = Z.quality;
         v["min_quality"] = q ? OrderedJson(*q) : OrderedJson(nullptr);
-        v["area"] = to_json(a);
-        v["area_double"] = to_double(a);
+        if (exact) {
+          v["area"] = to_json(a);
+          v["area_double"] = to_double(a);
+        } else {
+          v["area_enclosure"] = encl_json(area_encl(a, P[i].slack, P[i].area));
+        }
         v["witness"] = point_json(*w);
         v["witness_double"] = point_double(*w);
         rep.figure.witnesses.push_back(*w);
@@ -463,8 +590,12 @@ Report certify(const Layout& L, const Options& opt) {
           v["kind"] = "margin";
           v["item"] = static_cast<long>(i);
           v["item_id"] = P[i].id;
-          v["distance2"] = to_json(d2);
-          v["distance2_double"] = to_double(d2);
+          if (exact) {
+            v["distance2"] = to_json(d2);
+            v["distance2_double"] = to_double(d2);
+          } else {
+            v["distance2_enclosure"] = encl_json(dist2_encl(d2, r, opt.mpfr_bits));
+          }
           v["margin2"] = to_json(m * m);
           violate(std::move(v));
         }
@@ -497,7 +628,8 @@ Report certify(const Layout& L, const Options& opt) {
     }
   }
   std::sort(cand.begin(), cand.end());
-  Rational max_overlap = 0;
+  Rational max_overlap = 0, max_overlap_hi = 0;  // enclosure over the decided overlapping pairs
+  bool max_overlap_inexact = false;
   std::vector<Polygon> overlap_pieces;
   for (const auto& [i, j] : cand) {
     const Polygon &A = P[i].ps.polygon, &B = P[j].ps.polygon;
@@ -528,7 +660,7 @@ Report certify(const Layout& L, const Options& opt) {
           // try a deeper candidate: an interior point of each piece of the midpoint intersection
           std::optional<Point2> better;
           for (const Polygon& q : intersection(A, B)) {
-            Point2 cand_pt = interior_point_of(q);
+            Point2 cand_pt = deepest_interior_point(q);
             if (deep(cand_pt)) { better = cand_pt; break; }
           }
           w = better;
@@ -552,15 +684,21 @@ Report certify(const Layout& L, const Options& opt) {
       verify_inside_both(*w, A, B, "overlap");
       std::vector<Polygon> pieces = intersection(A, B);
       const Rational a = total_area(pieces);
-      if (a > max_overlap) max_overlap = a;
+      const Encl ae = exact ? Encl{a, a} : area_encl(a, P[i].slack + P[j].slack, std::min(P[i].area, P[j].area));
+      if (ae.lo > max_overlap) max_overlap = ae.lo;
+      if (ae.hi > max_overlap_hi) max_overlap_hi = ae.hi;
+      max_overlap_inexact = max_overlap_inexact || !exact;
       ++rep.overlapping_pairs;
       OrderedJson v = OrderedJson::object();
       v["kind"] = "overlap";
       v["items"] = OrderedJson::array({static_cast<long>(i), static_cast<long>(j)});
       v["item_ids"] = ids_json(P, i, j);
-      v["area"] = to_json(a);
-      v["area_double"] = to_double(a);
-      if (!exact) v["area_model"] = "midpoint rotation of the enclosure";
+      if (exact) {
+        v["area"] = to_json(a);
+        v["area_double"] = to_double(a);
+      } else {
+        v["area_enclosure"] = encl_json(ae);
+      }
       v["witness"] = point_json(*w);
       v["witness_double"] = point_double(*w);
       for (Polygon& q : pieces) rep.figure.overlap_regions.push_back(std::move(q));
@@ -614,9 +752,7 @@ Report certify(const Layout& L, const Options& opt) {
           v["kind"] = "clearance";
           v["items"] = OrderedJson::array({static_cast<long>(i), static_cast<long>(j)});
           v["item_ids"] = ids_json(P, i, j);
-          v["distance2"] = to_json(*c2);
-          v["distance2_double"] = to_double(*c2);
-          v["distance2_model"] = "midpoint rotation of the enclosure";
+          v["distance2_enclosure"] = encl_json(dist2_encl(*c2, R, opt.mpfr_bits));
           v["spacing2"] = to_json(s * s);
           violate(std::move(v));
         } else {
@@ -664,13 +800,27 @@ Report certify(const Layout& L, const Options& opt) {
     metrics["strip_length"] = nullptr;
     metrics["density"] = nullptr;
   }
-  metrics["max_overlap_area"] = to_json(max_overlap);
+  bool all_placed_exact = true;
+  Rational total_slack = 0;
+  for (const Placed& p : P) all_placed_exact = all_placed_exact && p.ps.exact, total_slack += p.slack;
+  if (max_overlap_inexact) {
+    metrics["max_overlap_area"] = nullptr;
+    metrics["max_overlap_area_enclosure"] = encl_json({max_overlap, max_overlap_hi});
+  } else {
+    metrics["max_overlap_area"] = to_json(max_overlap);
+  }
   std::optional<Rational> uni;
   if (rep.overlapping_pairs > 0 && opt.compute_union) {
     std::vector<Polygon> all;
     for (const Placed& p : P) all.push_back(p.ps.polygon);
     uni = union_area(all);
-    metrics["union_area"] = to_json(*uni);
+    if (all_placed_exact) {
+      metrics["union_area"] = to_json(*uni);
+    } else {
+      metrics["union_area"] = nullptr;
+      metrics["union_area_enclosure"] = encl_json(area_encl(*uni, total_slack, placed_area));
+      uni.reset();  // not exact: no claim is compared with it
+    }
   } else {
     metrics["union_area"] = rep.overlapping_pairs == 0 ? to_json(placed_area) : OrderedJson(nullptr);
   }
@@ -692,7 +842,7 @@ Report certify(const Layout& L, const Options& opt) {
     else if (cl.name == "util_stock_pct") exact = util * 100;
     else if (cl.name == "covUsed_pct") {
       // claimed definition (frahan2d metric_defs): union / area of the bounding box of the placed items
-      if (n > 0) {
+      if (n > 0 && all_placed_exact) {  // midpoint boxes are not exact: not compared (issue #14)
         Box2 b = bounding_box(P[0].ps.polygon);
         for (const Placed& p : P) {
           const Box2 q = bounding_box(p.ps.polygon);
@@ -703,7 +853,9 @@ Report certify(const Layout& L, const Options& opt) {
         exact = u / ((b.max.x - b.min.x) * (b.max.y - b.min.y)) * 100;
         note = "union area / area of the bounding box of all placed items";
       }
-    } else if (cl.name == "max_overlap") exact = max_overlap;
+    } else if (cl.name == "max_overlap") {
+      if (!max_overlap_inexact) exact = max_overlap;  // else only an enclosure: not compared
+    }
     else if (cl.name == "placed") count = static_cast<long>(n);
     else if (cl.name == "overlap" || cl.name == "overlap_pairs") {
       count = rep.overlapping_pairs;

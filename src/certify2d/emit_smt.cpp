@@ -130,7 +130,7 @@ bool open_boxes_meet(const Box2& a, const Box2& b) {
 
 }  // namespace
 
-std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>& items) {
+std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>& items, const SmtLayoutExtras& extras) {
   if (items.size() > kMaxSmtLayoutItems)
     throw Error(ErrorCode::invalid_argument, "--emit-smt accepts at most " +
                                                  std::to_string(kMaxSmtLayoutItems) + " items, the layout has " +
@@ -139,7 +139,9 @@ std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>
   out << "; packoracle certify --emit-smt: layout feasibility as SMT-LIB2 (QF_LRA), " << items.size()
       << " items.\n"
          "; unsat <=> the layout is FEASIBLE: no point lies in the interiors of two items, nor in the\n"
-         "; interior of an item and outside the closed container (touching is allowed).\n"
+         "; interior of an item and outside the closed container, nor in the interiors of an item and a\n"
+         "; zone forbidden to it, and the counting checks (demand, stock, orientation) hold (counts_ok).\n"
+         "; Touching is allowed; spacing and margin are not encoded (the CLI refuses them).\n"
          "; sat <=> infeasible; append (get-model) for a witness point (x, y).\n"
          "; in_<i>: interior of item i; container: the closed container. Each is encoded exactly on\n"
          "; the OPEN vertical slabs between its consecutive vertex x-coordinates (the edges over a\n"
@@ -155,9 +157,26 @@ std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>
         << slab_formula(items[i], true, "item " + std::to_string(i)) << ")\n";
   out << "(define-fun container ((x Real) (y Real)) Bool\n  " << slab_formula(container, false, "the container")
       << ")\n";
+  for (std::size_t z = 0; z < extras.zones.size(); ++z)
+    out << "(define-fun zone_" << z << " ((x Real) (y Real)) Bool\n  "
+        << slab_formula(extras.zones[z], true, "zone " + std::to_string(z)) << ")\n";
+  // counting checks as ground facts (issue #14): counts_ok is false iff one fails
+  out << "(define-fun counts_ok () Bool (and true";
+  for (const SmtLayoutExtras::Count& c : extras.counts)
+    out << "\n  (" << (c.at_most ? "<=" : "=") << " " << c.placed << " " << c.required << ") ; " << c.what;
+  for (const SmtLayoutExtras::Orientation& o : extras.orientations) {
+    out << "\n  (or false";
+    for (const Rational& a : o.allowed) out << " (= " << smt_num(o.rotation) << " " << smt_num(a) << ")";
+    out << ") ; orientation of item " << o.item;
+  }
+  out << "\n  ))\n";  // on its own line: the facts end with comments
   out << "(declare-const x Real)\n(declare-const y Real)\n";
   // x avoids every vertex x-coordinate (see the argument above)
   std::vector<Rational> all_xs = vertex_xs(container);
+  for (const Polygon& p : extras.zones) {
+    std::vector<Rational> xs = vertex_xs(p);
+    all_xs.insert(all_xs.end(), xs.begin(), xs.end());
+  }
   for (const Polygon& p : items) {
     std::vector<Rational> xs = vertex_xs(p);
     all_xs.insert(all_xs.end(), xs.begin(), xs.end());
@@ -170,13 +189,18 @@ std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>
   // the witness: two item interiors, or an item interior outside the container
   std::vector<Box2> boxes;
   for (const Polygon& p : items) boxes.push_back(bounding_box(p));
-  out << "(assert (or false";
+  out << "(assert (or (not counts_ok)";
   for (std::size_t i = 0; i < items.size(); ++i)
     for (std::size_t j = i + 1; j < items.size(); ++j)
       if (open_boxes_meet(boxes[i], boxes[j]))  // otherwise the interiors cannot meet
         out << "\n  (and (in_" << i << " x y) (in_" << j << " x y))";
   for (std::size_t i = 0; i < items.size(); ++i)
     out << "\n  (and (in_" << i << " x y) (not (container x y)))";
+  for (const auto& [i, z] : extras.forbidden) {
+    if (i >= items.size() || z >= extras.zones.size())
+      throw Error(ErrorCode::invalid_argument, "emit_smt_layout: forbidden zone pair out of range");
+    out << "\n  (and (in_" << i << " x y) (zone_" << z << " x y))";
+  }
   out << "))\n(check-sat)\n";
   return out.str();
 }

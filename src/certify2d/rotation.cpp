@@ -35,7 +35,7 @@ TrigEnclosure trig_enclosure(const Rational& deg_in, int bits) {
   const Rational deg = reduce_degrees(deg_in);  // in [0, 360): the radian value is ≥ 0
   // x ∈ [x_lo, x_hi] with x_lo = RNDD(RNDD(π)·θ/180), x_hi = RNDU(RNDU(π)·θ/180), θ ≥ 0.
   Rational ratio = deg / 180;
-  Mpfr pi_lo(bits), pi_hi(bits), x_lo(bits), x_hi(bits), c(bits), s(bits), w(bits), t(bits);
+  Mpfr pi_lo(bits), pi_hi(bits), x_lo(bits), x_hi(bits), c(bits), s(bits), w(bits);
   mpfr_const_pi(pi_lo.v, MPFR_RNDD);
   mpfr_const_pi(pi_hi.v, MPFR_RNDU);
   mpfr_mul_q(x_lo.v, pi_lo.v, ratio.get_mpq_t(), MPFR_RNDD);
@@ -57,7 +57,6 @@ TrigEnclosure trig_enclosure(const Rational& deg_in, int bits) {
   e.sin_lo = std::max(e.sin_lo, Rational(-1));
   e.cos_hi = std::min(e.cos_hi, Rational(1));
   e.sin_hi = std::min(e.sin_hi, Rational(1));
-  (void)t;
   return e;
 }
 
@@ -71,9 +70,11 @@ PlacedShape place(const Polygon& shape, const Rational& rotation_deg, const Poin
     return out;
   }
   // Midpoint map M = [[c, −s], [s, c]] with c, s the interval midpoints. M has det c²+s² > 0, so
-  // it keeps orientation and simplicity. For every point p of the shape,
-  // |R_θ p − M p| ≤ √2·(h_c|x| + h_s|y|) ≤ (3/2)(h_c|x| + h_s|y|), h = half-widths; the maximum over
-  // the polygon is attained at a vertex (a norm of a linear map is convex).
+  // it keeps orientation and simplicity. R_θ − M = [[δc, −δs], [δs, δc]] with |δc| ≤ h_c,
+  // |δs| ≤ h_s (half-widths), so for every point p of the shape (issue #14 item 1)
+  //   |R_θ p − M p| = √(δc² + δs²)·|p| ≤ (h_c + h_s)(|x| + |y|)   (proofs/smt/rotation_displacement_bound.smt2)
+  // and the right side is convex in p, so its maximum over the polygon is at a vertex
+  // (proofs/smt/rotation_bound_at_vertices.smt2).
   const TrigEnclosure e = trig_enclosure(r, bits);
   const Rational c = (e.cos_lo + e.cos_hi) / 2, s = (e.sin_lo + e.sin_hi) / 2;
   const Rational hc = (e.cos_hi - e.cos_lo) / 2, hs = (e.sin_hi - e.sin_lo) / 2;
@@ -83,14 +84,14 @@ PlacedShape place(const Polygon& shape, const Rational& rotation_deg, const Poin
     o.reserve(ring.size());
     for (const Point2& p : ring) {
       o.push_back({c * p.x - s * p.y + t.x, s * p.x + c * p.y + t.y});
-      const Rational d = hc * abs(p.x) + hs * abs(p.y);
+      const Rational d = (hc + hs) * (abs(p.x) + abs(p.y));
       if (d > worst) worst = d;
     }
     return o;
   };
   out.polygon.outer = map_ring(shape.outer);
   for (const Ring& h : shape.holes) out.polygon.holes.push_back(map_ring(h));
-  out.radius = worst * Rational(3, 2);
+  out.radius = worst;
   out.exact = false;
   out.enclosure_width = std::max(e.cos_hi - e.cos_lo, e.sin_hi - e.sin_lo);
   return out;

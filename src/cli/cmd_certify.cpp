@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -58,7 +59,9 @@ std::string text_summary(const OrderedJson& d) {
   s << "checks:";
   for (auto it = d["checks"].begin(); it != d["checks"].end(); ++it) s << " " << it.key() << "=" << it.value().get<std::string>();
   s << "\n";
-  s << "overlapping pairs: " << c["overlapping_pairs"].get<long>() << " (max area " << m["max_overlap_area"].get<std::string>() << ")\n";
+  auto encl = [](const OrderedJson& e) { return "in [" + e["lower"].get<std::string>() + ", " + e["upper"].get<std::string>() + "]"; };
+  s << "overlapping pairs: " << c["overlapping_pairs"].get<long>() << " (max area "
+    << (m["max_overlap_area"].is_null() ? encl(m["max_overlap_area_enclosure"]) : m["max_overlap_area"].get<std::string>()) << ")\n";
   s << "outside container: " << c["container_violations"].get<long>() << ", in holes: " << c["hole_violations"].get<long>()
     << ", quality zones: " << c["zone_violations"].get<long>() << "\n";
   s << "touching pairs: " << d["touching_pairs"].get<long>() << ", undecided checks: " << c["undecided_checks"].get<long>() << "\n";
@@ -68,6 +71,8 @@ std::string text_summary(const OrderedJson& d) {
   auto weight = [](const OrderedJson* v) {
     for (const char* k : {"area_double", "area_outside_double"})
       if (v->contains(k)) return (*v)[k].get<double>();
+    for (const char* k : {"area_enclosure", "area_outside_enclosure"})
+      if (v->contains(k)) return (*v)[k]["upper_double"].get<double>();
     return -1.0;
   };
   std::stable_sort(vs.begin(), vs.end(), [&](auto* a, auto* b) { return weight(a) > weight(b); });
@@ -80,7 +85,10 @@ std::string text_summary(const OrderedJson& d) {
     if (v.contains("item_id")) s << " (id " << v["item_id"].get<std::string>() << ")";
     if (v.contains("area")) s << " area " << v["area"].get<std::string>() << " (~" << fmt_double(v["area_double"]) << ")";
     if (v.contains("area_outside")) s << " area outside " << v["area_outside"].get<std::string>() << " (~" << fmt_double(v["area_outside_double"]) << ")";
+    if (v.contains("area_enclosure")) s << " area " << encl(v["area_enclosure"]);
+    if (v.contains("area_outside_enclosure")) s << " area outside " << encl(v["area_outside_enclosure"]);
     if (v.contains("distance2")) s << " distance^2 " << v["distance2"].get<std::string>();
+    if (v.contains("distance2_enclosure")) s << " distance^2 " << encl(v["distance2_enclosure"]);
     if (v.contains("witness_double")) s << " witness (" << fmt_double(v["witness_double"][0]) << ", " << fmt_double(v["witness_double"][1]) << ")";
     if (v.contains("placed")) s << " placed " << v["placed"].dump() << " demand " << (v.contains("demand") ? v["demand"].dump() : v["available"].dump());
     if (v.contains("rotation")) s << " rotation " << v["rotation"].get<std::string>();
@@ -122,13 +130,42 @@ void write_svg(const Layout& L, const Report& r, const std::string& path) {
   doc.write(path);
 }
 
+// --emit-smt (issue #5; issue #14): the geometry, forbidden zones and the counting checks. The
+// caller has refused --spacing, --margin and --touching forbidden (not encodable exactly).
 void write_smt(const Layout& L, const Report& r, const std::string& path) {
   if (L.containers.size() != 1) throw Error(ErrorCode::invalid_argument, "--emit-smt needs a layout with one container");
   // exact polygons only: the enclosure midpoint of an irrational rotation is not the item
   for (const auto& v : r.doc["inexact_rotations"])
     throw Error(ErrorCode::invalid_argument, "--emit-smt needs exact placements (item " + std::to_string(v["item"].get<long>()) +
                                                  " has a rotation that is not a multiple of 90 degrees)");
-  write_text_file(path, emit_smt_layout(L.containers[0].shape, r.figure.placed));
+  SmtLayoutExtras ex;
+  const certify::Container& c = L.containers[0];
+  for (const certify::Zone& z : c.zones) ex.zones.push_back(z.shape);
+  std::vector<long> count(L.items.size(), 0);
+  for (size_t i = 0; i < L.placements.size(); ++i) {
+    const certify::Placement& pl = L.placements[i];
+    // zone rule (docs/certify2d.md §2.6): min_quality q may overlap zones of quality >= q only
+    std::optional<long> q = pl.placed ? std::nullopt : L.items[pl.item].min_quality;
+    for (size_t z = 0; z < c.zones.size(); ++z)
+      if (!q || c.zones[z].quality < *q) ex.forbidden.push_back({i, z});
+    if (pl.placed) continue;
+    ++count[pl.item];
+    if (const auto& allowed = L.items[pl.item].orientations) {
+      SmtLayoutExtras::Orientation o;
+      o.item = i;
+      o.rotation = certify::reduce_degrees(pl.rotation_deg);
+      for (const Rational& a : *allowed) o.allowed.push_back(certify::reduce_degrees(a));
+      ex.orientations.push_back(std::move(o));
+    }
+  }
+  if (L.demand_rule == certify::DemandRule::exact) {
+    for (size_t t = 0; t < L.items.size(); ++t)
+      ex.counts.push_back({"demand of item " + L.items[t].id, count[t], L.items[t].demand, false});
+  } else if (L.max_total_items) {
+    ex.counts.push_back({"total placed, at most", static_cast<long>(L.placements.size()), *L.max_total_items, true});
+  }
+  if (L.kind == certify::LayoutKind::bins && c.stock >= 0) ex.counts.push_back({"stock of bin " + c.id, 1, c.stock, true});
+  write_text_file(path, emit_smt_layout(c.shape, r.figure.placed, ex));
 }
 
 // Certifies one input file (one or several layouts); returns documents in order.
@@ -261,6 +298,12 @@ void add_certify_command(CLI::App& app, Runner& runner) {
   sub->callback([o, &runner] {
     runner.action = [o]() -> ExitCode {
       const certify::Options co = make_options(*o);
+      if (!o->smt.empty() && (co.spacing > 0 || co.margin > 0 || co.touching == certify::Touching::forbidden)) {
+        // closed / quadratic conditions: the slab encoding cannot state them exactly (issue #14)
+        std::cerr << "packoracle certify: --emit-smt does not encode --spacing, --margin or --touching forbidden; "
+                     "certify without them to emit an SMT certificate\n";
+        return ExitCode::usage;
+      }
       if (!o->batch.empty()) {
         if (!o->input.empty()) throw Error(ErrorCode::invalid_argument, "give either LAYOUT or --batch, not both");
         if (!o->svg.empty() || !o->smt.empty()) throw Error(ErrorCode::invalid_argument, "--svg/--emit-smt need a single layout, not --batch");

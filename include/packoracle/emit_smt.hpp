@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "packoracle/certify2d.hpp"
 #include "packoracle/shape.hpp"
 
 namespace packoracle {
@@ -53,5 +54,12 @@ struct SmtLayoutExtras {
 };
 std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>& placed_items,
                             const SmtLayoutExtras& extras = {});
+
+// The certificate of a certified layout (`certify --emit-smt`): the container, the placed
+// polygons, the forbidden zones (rule of docs/certify2d.md §2.6) and the counting checks of the
+// layout (demand, stock, orientation). The verdict must not depend on --spacing, --margin or
+// --touching forbidden (the CLI refuses them). Throws Error(invalid_argument) for several
+// containers or inexact (non-quarter-turn) placements.
+std::string emit_smt_certificate(const certify::Layout& layout, const certify::Report& report);
 
 }  // namespace packoracle

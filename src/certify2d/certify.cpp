@@ -674,7 +674,7 @@ Report certify(const Layout& L, const Options& opt) {
           v["item_ids"] = ids_json(P, i, j);
           v["reason"] = "the midpoint-rotation polygons are within the rotation band: overlap depends on unknown digits of cos/sin";
           v["band"] = to_double(R);
-          v["clearance2_midpoint"] = to_json(*c2);
+          v["clearance2_enclosure"] = encl_json(dist2_encl(*c2, R, opt.mpfr_bits));
           undecide(std::move(v));
           continue;
         }

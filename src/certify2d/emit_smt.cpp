@@ -13,6 +13,7 @@
 #include "packoracle/emit_smt.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 
 #include "packoracle/error.hpp"
@@ -203,6 +204,42 @@ std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>
   }
   out << "))\n(check-sat)\n";
   return out.str();
+}
+
+std::string emit_smt_certificate(const certify::Layout& L, const certify::Report& r) {
+  if (L.containers.size() != 1) throw Error(ErrorCode::invalid_argument, "--emit-smt needs a layout with one container");
+  // exact polygons only: the enclosure midpoint of an irrational rotation is not the item
+  for (const auto& v : r.doc["inexact_rotations"])
+    throw Error(ErrorCode::invalid_argument, "--emit-smt needs exact placements (item " + std::to_string(v["item"].get<long>()) +
+                                                 " has a rotation that is not a multiple of 90 degrees)");
+  SmtLayoutExtras ex;
+  const certify::Container& c = L.containers[0];
+  for (const certify::Zone& z : c.zones) ex.zones.push_back(z.shape);
+  std::vector<long> count(L.items.size(), 0);
+  for (size_t i = 0; i < L.placements.size(); ++i) {
+    const certify::Placement& pl = L.placements[i];
+    // zone rule (docs/certify2d.md §2.6): min_quality q may overlap zones of quality >= q only
+    std::optional<long> q = pl.placed ? std::nullopt : L.items[pl.item].min_quality;
+    for (size_t z = 0; z < c.zones.size(); ++z)
+      if (!q || c.zones[z].quality < *q) ex.forbidden.push_back({i, z});
+    if (pl.placed) continue;
+    ++count[pl.item];
+    if (const auto& allowed = L.items[pl.item].orientations) {
+      SmtLayoutExtras::Orientation o;
+      o.item = i;
+      o.rotation = certify::reduce_degrees(pl.rotation_deg);
+      for (const Rational& a : *allowed) o.allowed.push_back(certify::reduce_degrees(a));
+      ex.orientations.push_back(std::move(o));
+    }
+  }
+  if (L.demand_rule == certify::DemandRule::exact) {
+    for (size_t t = 0; t < L.items.size(); ++t)
+      ex.counts.push_back({"demand of item " + L.items[t].id, count[t], L.items[t].demand, false});
+  } else if (L.max_total_items) {
+    ex.counts.push_back({"total placed, at most", static_cast<long>(L.placements.size()), *L.max_total_items, true});
+  }
+  if (L.kind == certify::LayoutKind::bins && c.stock >= 0) ex.counts.push_back({"stock of bin " + c.id, 1, c.stock, true});
+  return emit_smt_layout(c.shape, r.figure.placed, ex);
 }
 
 }  // namespace packoracle

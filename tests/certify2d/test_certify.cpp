@@ -2,6 +2,8 @@
 // adversarial near-degenerate cases, rotations, claims, and formats.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "packoracle/booleans.hpp"
 #include "packoracle/error.hpp"
 #include "packoracle/certify2d.hpp"
@@ -389,4 +391,77 @@ TEST_CASE("jagua-rs ExtSPOutput: instance keys and solution in one file", "[cert
     "solution": {"strip_width": 2, "layout": {"container_id": 0, "placed_items": [
       {"item_id": 0, "transformation": {"rotation": 90, "translation": [1, 0]}}]}}})";
   CHECK(run(rot).orientation_violations == 1);
+}
+
+// Issue #14 item 7: witnesses are constructed exactly (scan line between two vertex y's), with
+// no cap on halvings; before, a needle whose edges are all long gave exit 70.
+TEST_CASE("exact interior points: needles and slivers down to area 1e-700", "[certify][adversarial]") {
+  for (int k : {1, 20, 130, 350, 700}) {
+    std::string eps = "1e-" + std::to_string(k);
+    // a needle: all three edges have length >= 10, the width is ~eps
+    const Polygon needle = make_polygon({{Q("0"), Q("0")}, {Q("10"), Q("0")}, {Q("20"), Q(eps.c_str())}}, {});
+    CHECK(locate(interior_point_of(needle), needle) == Location::inside);
+    // a sliver quadrilateral with a hole-free thin wedge, and a frame with a thin hole gap
+    const Polygon wedge = make_polygon({{Q("0"), Q("0")}, {Q("1"), Q(eps.c_str())}, {Q("2"), Q("0")}, {Q("1"), Q("1")}}, {});
+    CHECK(locate(interior_point_of(wedge), wedge) == Location::inside);
+    const Polygon frame = make_polygon({{Q("0"), Q("0")}, {Q("4"), Q("0")}, {Q("4"), Q("4")}, {Q("0"), Q("4")}},
+                                       {{{Q("1"), Q(eps.c_str())}, {Q("1"), Q("3")}, {Q("3"), Q("3")}, {Q("3"), Q(eps.c_str())}}});
+    CHECK(locate(interior_point_of(frame), frame) == Location::inside);
+  }
+  // end to end (fixture needle_outside.json; exit 70 before): a needle of area 5e-700 entirely
+  // outside the strip; area_outside is the needle's area, 10·1e-700/2, by hand
+  ReadRequest rq;
+  rq.layout_path = packoracle::test::fixture("certify2d/needle_outside.json");
+  auto layouts = read_layouts(rq);
+  REQUIRE(layouts.size() == 1);
+  const Report r = certify::certify(layouts[0], Options{});
+  CHECK(r.verdict == Verdict::infeasible);
+  REQUIRE(r.container_violations == 1);
+  const OrderedJson& v = r.doc["violations"][0];
+  CHECK(Q(v["area_outside"].get<std::string>().c_str()) == Q("5e-700"));
+  const Point2 w = witness(v);
+  const Polygon placed = make_polygon({{Q("100"), Q("1")}, {Q("110"), Q("1")}, {Q("120"), Q("1") + Q("1e-700")}}, {});
+  CHECK(locate(w, placed) == Location::inside);
+  CHECK(w.x > 10);  // outside the strip [0, 10] x [0, 10]
+}
+
+// Issue #14 item 1 end to end at --mpfr-bits 64 (fixtures rot64_*.json): a 1 x 1000 item rotated
+// by 0.3 resp. 0.25 degrees and a flat exact item whose bottom is the TRUE top of the rotated
+// item (sin θ + 1000 cos θ, MPFR at 512 bits, 40 digits) plus 1.08e-18 resp. minus 1e-18. The
+// former radius gave "infeasible" (overlap area ~1e-32 printed as p/q) resp. "feasible": the
+// opposite of the truth. Now: undecided at 64 bits, the true verdict at 256 bits.
+TEST_CASE("rotation radius end to end: 64-bit enclosures never give the opposite verdict", "[certify][rotation]") {
+  auto certify_fixture = [](const char* name, int bits) {
+    ReadRequest rq;
+    rq.layout_path = packoracle::test::fixture(std::string("certify2d/") + name);
+    auto layouts = read_layouts(rq);
+    REQUIRE(layouts.size() == 1);
+    Options o;
+    o.mpfr_bits = bits;
+    return certify::certify(layouts[0], o);
+  };
+  const Report gap64 = certify_fixture("rot64_gap_above.json", 64);
+  CHECK(gap64.verdict == Verdict::undecided);
+  CHECK(gap64.overlapping_pairs == 0);
+  const Report below64 = certify_fixture("rot64_overlap_below.json", 64);
+  CHECK(below64.verdict == Verdict::undecided);
+  CHECK(certify_fixture("rot64_gap_above.json", 256).verdict == Verdict::feasible);
+  const Report below256 = certify_fixture("rot64_overlap_below.json", 256);
+  CHECK(below256.verdict == Verdict::infeasible);
+  REQUIRE(below256.overlapping_pairs == 1);
+  // an area on midpoint polygons is an enclosure, never a bare p/q
+  const OrderedJson& v = below256.doc["violations"][0];
+  CHECK_FALSE(v.contains("area"));
+  REQUIRE(v.contains("area_enclosure"));
+  const Rational lo = Q(v["area_enclosure"]["lower"].get<std::string>().c_str());
+  const Rational hi = Q(v["area_enclosure"]["upper"].get<std::string>().c_str());
+  CHECK(lo <= hi);
+  // by hand: the true corner (right angle, edges at θ and 90° − θ below the horizontal) pokes
+  // d = 1e-18 into the flat item: area d²/sin 2θ = 1e-36 / sin 0.5° = 1.1459...e-34
+  const double truth = 1e-36 / std::sin(0.5 * M_PI / 180);
+  CHECK(lo.get_d() <= truth * (1 + 1e-9));
+  CHECK(hi.get_d() >= truth * (1 - 1e-9));
+  CHECK(hi - lo < Q("1e-60"));
+  CHECK(below256.doc["metrics"]["max_overlap_area"].is_null());
+  CHECK(below256.doc["metrics"].contains("max_overlap_area_enclosure"));
 }

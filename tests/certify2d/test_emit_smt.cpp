@@ -11,6 +11,7 @@
 #include <random>
 #include <unistd.h>
 
+#include "packoracle/certify2d.hpp"
 #include "packoracle/emit_smt.hpp"
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
@@ -165,4 +166,53 @@ TEST_CASE("emit_smt: verdicts equal interiors_overlap/contains on random layouts
   }
   CHECK(feasible >= 3);
   CHECK(infeasible >= 3);
+}
+
+// Issue #14: the certificate of a certified layout (zones, demand, orientation included) is unsat
+// exactly when certify says feasible, on random small layouts with zones and min_quality, wrong
+// demand and disallowed orientations (fixed seed). Before, zones and demand were not encoded.
+TEST_CASE("emit_smt_certificate: unsat iff the certify verdict is feasible", "[smt]") {
+  if (!have("z3")) { WARN("z3 not installed: SMT check skipped"); return; }
+  std::mt19937 rng(20261214);
+  auto coord = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  int feasible = 0, infeasible = 0, zone_fail = 0, count_fail = 0;
+  for (int round = 0; round < 30; ++round) {
+    certify::Layout L;
+    L.format = "test";
+    L.kind = certify::LayoutKind::sheet;
+    certify::Container c;
+    c.shape = rect(0, 0, 8, 8);
+    c.is_rectangle = true;
+    if (coord(0, 1)) c.zones.push_back({coord(1, 2), rect(5, 0, 8, 3)});
+    L.containers.push_back(c);
+    const int n = 1 + coord(0, 2);
+    for (int k = 0; k < n; ++k) {
+      certify::ItemType t;
+      t.id = std::to_string(k);
+      t.shape = coord(0, 1) ? rect(0, 0, 2, 1) : poly({P(0, 0), P(2, 0), P(0, 2)});
+      t.demand = coord(0, 4) == 0 ? 2 : 1;  // sometimes a missing copy
+      if (coord(0, 1)) t.min_quality = coord(1, 2);
+      t.orientations = std::vector<Rational>{Rational(0), Rational(90)};
+      L.items.push_back(t);
+      certify::Placement pl;
+      pl.item = k;
+      pl.rotation_deg = coord(0, 5) == 0 ? 180 : 90 * coord(0, 1);  // sometimes not allowed
+      pl.translation = P(coord(2, 6), coord(0, 6));
+      L.placements.push_back(pl);
+    }
+    const certify::Report r = certify::certify(L, certify::Options{});
+    if (r.verdict == certify::Verdict::feasible) ++feasible;
+    else ++infeasible;
+    zone_fail += r.zone_violations > 0;
+    count_fail += r.demand_violations + r.orientation_violations > 0;
+    const std::string smt = emit_smt_certificate(L, r);
+    INFO("round " << round << ": " << certify::to_string(r.verdict));
+    auto z3 = solve(smt, "z3");
+    REQUIRE(z3);
+    CHECK(*z3 == (r.verdict == certify::Verdict::feasible ? "unsat" : "sat"));
+  }
+  CHECK(feasible >= 3);
+  CHECK(infeasible >= 3);
+  CHECK(zone_fail >= 2);
+  CHECK(count_fail >= 2);
 }

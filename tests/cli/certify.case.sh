@@ -71,3 +71,35 @@ expect_exit 3 certify "$CF/bad_item_id.solution.json"
 expect_output_contains '"code": "invalid_argument"'
 expect_exit 3 certify "$CF/bad_type.solution.json"
 expect_output_contains '"code": "wrong_type"'
+# issue #14 item 1: at --mpfr-bits 64 the enclosure cannot decide these (the former radius gave
+# the opposite verdicts: infeasible resp. feasible); at 256 bits the true verdicts
+expect_exit 4 certify "$CF/rot64_gap_above.json" --mpfr-bits 64
+expect_output_contains '"check": "overlap"'
+expect_exit 4 certify "$CF/rot64_overlap_below.json" --mpfr-bits 64
+expect_exit 0 certify "$CF/rot64_gap_above.json"
+expect_exit 1 certify "$CF/rot64_overlap_below.json"
+expect_output_contains '"area_enclosure": {'
+expect_output_contains '"max_overlap_area": null'
+expect_exit 1 certify "$CF/rot64_overlap_below.json" --format text
+expect_output_contains 'area in ['
+# issue #14 item 7: a needle of area 5e-700 outside the strip (exit 70 before)
+expect_exit 1 certify "$CF/needle_outside.json"
+expect_output_contains '"kind": "outside_container"'
+# issue #14: --emit-smt refuses what it cannot encode (usage error, exit 2)
+SMT_OUT=$(mktemp /tmp/packoracle_cert_XXXXXX.smt2)
+expect_exit 2 certify "$CF/own_feasible.json" --emit-smt "$SMT_OUT" --spacing 1/2
+expect_stderr_contains 'does not encode --spacing, --margin or --touching forbidden'
+expect_exit 2 certify "$CF/own_feasible.json" --emit-smt "$SMT_OUT" --margin 0.5
+expect_stderr_contains 'does not encode'
+expect_exit 2 certify "$CF/own_feasible.json" --emit-smt "$SMT_OUT" --touching forbidden
+expect_stderr_contains 'does not encode'
+# demand and quality zones are encoded: unsat agrees with the verdict
+if command -v z3 >/dev/null 2>&1; then
+  expect_exit 1 certify "$CF/smt_demand_missing.json" --emit-smt "$SMT_OUT"
+  [ "$(timeout 120 z3 "$SMT_OUT" | head -1)" = "sat" ]; check "z3: missing demand is sat" $?
+  expect_exit 1 certify "$CF/smt_zone_bad.json" --emit-smt "$SMT_OUT"
+  [ "$(timeout 120 z3 "$SMT_OUT" | head -1)" = "sat" ]; check "z3: forbidden zone overlap is sat" $?
+  expect_exit 0 certify "$CF/smt_zone_ok.json" --emit-smt "$SMT_OUT"
+  [ "$(timeout 120 z3 "$SMT_OUT" | head -1)" = "unsat" ]; check "z3: allowed zone is unsat" $?
+fi
+rm -f "$SMT_OUT"

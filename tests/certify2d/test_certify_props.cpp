@@ -200,8 +200,20 @@ TEST_CASE("rotated item below an exact flat item at a known gap: never the oppos
     else RC_ASSERT(r.verdict != Verdict::feasible);
     // a decided overlap prints an area enclosure, never a bare p/q (issue #14 item 1)
     if (r.verdict == Verdict::infeasible) {
-      RC_ASSERT(r.doc["violations"][0].contains("area_enclosure"));
-      RC_ASSERT(!r.doc["violations"][0].contains("area"));
+      const OrderedJson& v = r.doc["violations"][0];
+      RC_ASSERT(v.contains("area_enclosure"));
+      RC_ASSERT(!v.contains("area"));
+      // the true overlap is the corner triangle: the corner is a right angle whose edges leave
+      // at α and 90° − α below the horizontal (α = θ mod 90°), depth d = −gap, area d²/sin 2α
+      // while the triangle stays within the flat item and the rectangle's edges (by hand)
+      const double alpha = std::fmod(std::fmod(deg.get_d(), 90) + 90, 90) * M_PI / 180;
+      const double d = -gap.get_d();
+      if (d / std::sin(alpha) < 1 && d / std::cos(alpha) < 1) {
+        const double truth = d * d / std::sin(2 * alpha);
+        RC_ASSERT(Rational(v["area_enclosure"]["lower"].get<std::string>()).get_d() <= truth * (1 + 1e-9));
+        RC_ASSERT(Rational(v["area_enclosure"]["upper"].get<std::string>()).get_d() >= truth * (1 - 1e-9));
+        RC_TAG("area checked");
+      }
     }
   });
 }

@@ -4,6 +4,7 @@
 // validated polygons (make_polygon): outer CCW, holes CW. Obstacles are given at their final position.
 #pragma once
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "packoracle/region.hpp"
@@ -35,7 +36,8 @@ Region ifp_hull(const Polygon& sheet, const Polygon& moving);
 
 // Feasible set F (§1.4): {p : B+p ⊆ S, int(B+p) ∩ int(O_i) = ∅ for all i, dist(B+p, O_i) ≥ σ and
 // dist(B+p, ∂S) ≥ σ}. For σ = 0 it is exact; for σ > 0 it may be a conservative subset, flagged by
-// exact = false (its vertices are still verified exactly).
+// exact = false (its vertices are still verified exactly). An empty answer for σ > 0 is either
+// proven (exact = true) or undecided (decided = false; docs/feasible.md §4, issue #14 item 4).
 struct FeasibleProblem {
   Polygon sheet;
   std::vector<Polygon> obstacles;
@@ -47,8 +49,16 @@ struct FeasibleResult {
   std::optional<Point2> bottom_left;  // lexicographic argmin (y, then x) over F (§1.5)
   int dimension = -1;                 // 2, 1 or 0: the dimension of the part of F it lies in; -1 if F empty
   bool exact = true;
+  // false only for σ > 0 when no placement was found and emptiness was not proven: then `feasible`
+  // is empty and means "unknown", and undecided_reason says why (the CLI exits 4).
+  bool decided = true;
+  std::string undecided_reason;
 };
 FeasibleResult feasible_set(const FeasibleProblem& problem);
+
+// §1.5: the lexicographic (y, then x) minimum of a closed polygonal set (attained at a vertex, an
+// edge end or a point); nullopt when the region is empty. The one bottom-left primitive.
+std::optional<Point2> bottom_left_point(const Region& region);
 
 // Slow, independent exact reference implementations (full arrangement + direct overlap tests), used
 // by the tests to prove the fast paths equal.

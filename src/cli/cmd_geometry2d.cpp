@@ -46,22 +46,6 @@ Polygon read_shape_file(const std::string& path, NumberModel model, long item) {
   return read_shape(read_json_file(path), model, item, path);
 }
 
-// Lexicographic (y, then x) minimum over a closed polygonal set (§1.5): attained at a vertex.
-std::optional<Point2> region_bottom_left(const Region& r) {
-  std::optional<Point2> best;
-  auto consider = [&](const Point2& p) {
-    if (!best || bottom_left_less(p, *best)) best = p;
-  };
-  for (const Polygon& f : r.faces)
-    for (const Point2& p : f.outer) consider(p);
-  for (const Segment2& s : r.edges) {
-    consider(s.a);
-    consider(s.b);
-  }
-  for (const Point2& p : r.points) consider(p);
-  return best;
-}
-
 std::string exact_point_text(const Point2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
 
 // Colours (colour-blind-safe-ish palette): inputs grey/blue outlines, results orange/purple, lower-
@@ -192,7 +176,7 @@ void add_ifp(CLI::App& app, Runner& runner) {
         pic.add_legend(svg::LegendKind::face, sheet, "S (sheet)");
         draw_region_result(pic, r, what);
         pic.begin_layer("moving");
-        const auto bl = region_bottom_left(r);
+        const auto bl = bottom_left_point(r);
         if (bl) {
           draw_moving_at(pic, b, *bl, "B at bottom-left");
           pic.add_point(*bl, svg::Style::marker(kBottomLeft, 4), "bottom-left " + exact_point_text(*bl));
@@ -218,7 +202,8 @@ void add_feasible(CLI::App& app, Runner& runner) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
       "feasible",
-      "Closed feasible set F of a placement problem with its bottom-left point (§1.4–1.5); exit 1 when F is empty");
+      "Closed feasible set F of a placement problem with its bottom-left point (§1.4–1.5); exit 1 when F is "
+      "empty, 4 when σ > 0 and emptiness could not be proven");
   sub->add_option("PROBLEM", o->problem,
                   "{\"sheet\": SHAPE, \"obstacles\": [SHAPE...], \"moving\": SHAPE, \"clearance\": σ} (- = stdin); "
                   "error items: sheet -1, obstacles 0..n-1, moving n")
@@ -260,6 +245,10 @@ void add_feasible(CLI::App& app, Runner& runner) {
       doc["dimension"] = res.bottom_left ? OrderedJson(res.dimension) : OrderedJson(nullptr);
       doc["exact"] = res.exact;
       doc["clearance"] = to_json(pb.clearance);
+      if (!res.decided) {  // σ > 0, nothing found, emptiness not proven (issue #14 item 4): exit 4
+        doc["verdict"] = "undecided";
+        doc["reason"] = res.undecided_reason;
+      }
       write_text_file(o->output, dump(doc));
       if (!o->svg.empty()) {
         svg::SvgDocument pic("Feasible set F (closed, with lower-dimensional parts) and its bottom-left point");
@@ -268,6 +257,8 @@ void add_feasible(CLI::App& app, Runner& runner) {
         if (res.bottom_left)
           pic.add_note("bottom-left = " + exact_point_text(*res.bottom_left) + ", in a part of F of dimension " +
                        std::to_string(res.dimension));
+        else if (!res.decided)
+          pic.add_note("UNDECIDED: no placement found, emptiness not proven (" + res.undecided_reason + ")");
         else
           pic.add_note("F is EMPTY: the moving part cannot be placed");
         pic.begin_layer("sheet");
@@ -290,6 +281,7 @@ void add_feasible(CLI::App& app, Runner& runner) {
         }
         pic.write(o->svg);
       }
+      if (!res.decided) return ExitCode::undecided;
       return res.bottom_left ? ExitCode::ok : ExitCode::negative;
     };
   });

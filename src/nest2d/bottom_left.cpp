@@ -5,10 +5,9 @@
 #include "packoracle/predicates.hpp"
 #include "src/nest2d/feasible_internal.hpp"
 
-namespace packoracle::detail {
+namespace packoracle {
 
-void assign_bottom_left(FeasibleResult& result) {
-  const Region& f = result.feasible;
+std::optional<Point2> bottom_left_point(const Region& f) {
   std::optional<Point2> best;
   auto consider = [&](const Point2& p) {
     if (!best || bottom_left_less(p, *best)) best = p;
@@ -23,6 +22,14 @@ void assign_bottom_left(FeasibleResult& result) {
     consider(e.b);
   }
   for (const Point2& p : f.points) consider(p);
+  return best;
+}
+
+namespace detail {
+
+void assign_bottom_left(FeasibleResult& result) {
+  const Region& f = result.feasible;
+  const std::optional<Point2> best = bottom_left_point(f);
   result.bottom_left = best;
   result.dimension = -1;
   if (!best) return;
@@ -40,4 +47,6 @@ void assign_bottom_left(FeasibleResult& result) {
   result.dimension = 0;
 }
 
-}  // namespace packoracle::detail
+}  // namespace detail
+
+}  // namespace packoracle

@@ -404,21 +404,23 @@ Region feasible_core(const Polygon& sheet, const std::vector<Polygon>& obstacles
   return feasible_combine(a, relevant_nfps(a, obstacles, m), lower_dim);
 }
 
-// B ⊕ P for the fast path: the closure of NFP(B, −P) = B ⊕ P (P is centrally symmetric).
-Polygon grown_by_octagon(const Polygon& moving, const Rational& sigma) {
-  const Nfp n = nfp(moving, clearance_octagon(sigma));
-  if (n.closure.size() != 1)
-    throw Error(ErrorCode::internal, "feasible: B ⊕ octagon is not one polygon");
+// B ⊕ P for the fast path: the closure of NFP(B, −P) = B ⊕ P (P centrally symmetric).
+Polygon grown_by(const Polygon& moving, const Polygon& p) {
+  const Nfp n = nfp(moving, p);
+  if (n.closure.size() != 1) throw Error(ErrorCode::internal, "feasible: B ⊕ P is not one polygon");
   return n.closure[0];
 }
 
 FeasibleResult run(const FeasibleProblem& problem, bool lower_dim) {
   if (problem.clearance < 0) throw Error(ErrorCode::invalid_argument, "clearance must be >= 0");
+  if (problem.clearance > 0 && lower_dim)
+    return clearance_feasible(
+        problem, [&](const Polygon& g) { return feasible_core(problem.sheet, problem.obstacles, g, true); }, grown_by);
   FeasibleResult r;
   if (problem.clearance == 0) {
     r.feasible = feasible_core(problem.sheet, problem.obstacles, problem.moving, lower_dim);
-  } else {
-    r.feasible = feasible_core(problem.sheet, problem.obstacles, grown_by_octagon(problem.moving, problem.clearance),
+  } else {  // the regularized peer: the octagon only (its empty set proves nothing either way)
+    r.feasible = feasible_core(problem.sheet, problem.obstacles, grown_by(problem.moving, clearance_octagon(problem.clearance)),
                                lower_dim);
     r.exact = false;
     verify_clearance_vertices(problem, r.feasible);
@@ -445,6 +447,134 @@ Rational octagon_c(const Rational& sigma) {
 Polygon clearance_octagon(const Rational& s) {
   const Rational k = octagon_c(s) - s;  // vertices (±σ, ±k), (±k, ±σ) on |x| + |y| = c
   return make_polygon({{s, -k}, {s, k}, {k, s}, {-k, s}, {-s, k}, {-s, -k}, {-k, -s}, {k, -s}}, {});
+}
+
+namespace {
+
+// exact angular order of nonzero vectors, starting at the +x axis
+int half_plane(const Point2& p) { return (p.y > 0 || (p.y == 0 && p.x > 0)) ? 0 : 1; }
+bool angle_less(const Point2& a, const Point2& b) {
+  const int ha = half_plane(a), hb = half_plane(b);
+  if (ha != hb) return ha < hb;
+  return a.x * b.y - a.y * b.x > 0;
+}
+
+// q = r² for a rational r ≥ 0?
+bool rational_sqrt(const Rational& q, Rational& r) {
+  if (q < 0 || !mpz_perfect_square_p(q.get_num_mpz_t()) || !mpz_perfect_square_p(q.get_den_mpz_t())) return false;
+  mpz_class n, d;
+  mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
+  r = Rational(n, d);
+  r.canonicalize();
+  return true;
+}
+
+// the point of the unit circle at parameter t: ((1 − t²), 2t) / (1 + t²)
+Point2 circle_point(const Rational& t) {
+  const Rational w = 1 + t * t;
+  return {(1 - t * t) / w, 2 * t / w};
+}
+
+}  // namespace
+
+std::vector<Point2> clearance_directions(const FeasibleProblem& problem, int level) {
+  // t-grid step 1/M and a convergent P_{n−1}/P_n of tan 22.5° = √2 − 1 (Pell numbers), per level
+  static const long kM[] = {0, 4, 8, 16};
+  static const long kConv[][2] = {{0, 1}, {169, 408}, {2378, 5741}, {13860, 33461}};
+  if (level < 1 || level > 3) throw Error(ErrorCode::internal, "clearance_directions: level out of range");
+  std::vector<Point2> first;  // first-quadrant unit vectors
+  for (long j = 0; 2 * j <= kM[level]; ++j) {
+    Rational t(j, kM[level]);
+    t.canonicalize();
+    first.push_back(circle_point(t));
+  }
+  Rational tc(kConv[level][0], kConv[level][1]);
+  tc.canonicalize();
+  first.push_back(circle_point(tc));
+  std::vector<Point2> dirs;
+  for (const Point2& u : first)
+    for (const Point2& v : {u, Point2{u.y, u.x}})
+      for (int sx : {1, -1})
+        for (int sy : {1, -1}) dirs.push_back({sx * v.x, sy * v.y});
+  // ±(unit normal) of every input edge whose length is rational: exact in that contact direction
+  auto edges = [&](const Polygon& p) {
+    for_each_ring_edge(p, [&](const Point2& a, const Point2& b) {
+      const Rational dx = b.x - a.x, dy = b.y - a.y;
+      Rational len;
+      if (!rational_sqrt(dx * dx + dy * dy, len)) return;
+      dirs.push_back({dy / len, -dx / len});
+      dirs.push_back({-dy / len, dx / len});
+    });
+  };
+  edges(problem.sheet);
+  for (const Polygon& o : problem.obstacles) edges(o);
+  edges(problem.moving);
+  std::sort(dirs.begin(), dirs.end(), angle_less);
+  dirs.erase(std::unique(dirs.begin(), dirs.end()), dirs.end());
+  return dirs;
+}
+
+Polygon circumscribed_polygon(const std::vector<Point2>& u, const Rational& sigma) {
+  // consecutive tangents u_k·x = σ, u_{k+1}·x = σ meet at σ(u_k + u_{k+1}) / (1 + u_k·u_{k+1})
+  Ring r;
+  for (size_t k = 0; k < u.size(); ++k) {
+    const Point2 &a = u[k], &b = u[(k + 1) % u.size()];
+    const Rational f = sigma / (1 + a.x * b.x + a.y * b.y);
+    r.push_back({f * (a.x + b.x), f * (a.y + b.y)});
+  }
+  return make_polygon(std::move(r), {});
+}
+
+Polygon inscribed_polygon(const std::vector<Point2>& u, const Rational& sigma) {
+  Ring r;
+  for (const Point2& d : u) r.push_back({sigma * d.x, sigma * d.y});
+  return make_polygon(std::move(r), {});
+}
+
+FeasibleResult clearance_feasible(const FeasibleProblem& problem, const std::function<Region(const Polygon&)>& core,
+                                  const std::function<Polygon(const Polygon&, const Polygon&)>& grow) {
+  const Rational& sigma = problem.clearance;
+  FeasibleResult r;
+  r.exact = false;
+  r.feasible = core(grow(problem.moving, clearance_octagon(sigma)));
+  size_t tested = 0;
+  for (int level = 1; r.feasible.empty() && level <= 3; ++level) {
+    const std::vector<Point2> dirs = clearance_directions(problem, level);
+    const Region in = core(grow(problem.moving, inscribed_polygon(dirs, sigma)));
+    if (in.empty()) {  // F_σ ⊆ F_in = ∅: proven
+      r.exact = true;
+      break;
+    }
+    r.feasible = core(grow(problem.moving, circumscribed_polygon(dirs, sigma)));
+    if (!r.feasible.empty()) break;
+    std::vector<Point2> cand;
+    for (const Polygon& f : in.faces) {
+      cand.insert(cand.end(), f.outer.begin(), f.outer.end());
+      for (const Ring& h : f.holes) cand.insert(cand.end(), h.begin(), h.end());
+    }
+    for (const Segment2& e : in.edges) cand.insert(cand.end(), {e.a, e.b});
+    cand.insert(cand.end(), in.points.begin(), in.points.end());
+    std::sort(cand.begin(), cand.end(), [](const Point2& a, const Point2& b) { return bottom_left_less(a, b); });
+    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    for (const Point2& v : cand) {
+      ++tested;
+      if (satisfies_clearance(problem, v)) {  // the lowest verified vertex: an exact witness
+        r.feasible.points = {v};
+        break;
+      }
+    }
+  }
+  if (r.feasible.empty() && !r.exact) {
+    r.decided = false;
+    r.undecided_reason = "clearance " + to_string(sigma) +
+                         ": every circumscribed-polygon (conservative) feasible set is empty, the inscribed-polygon "
+                         "superset is not, and none of its " +
+                         std::to_string(tested) + " vertices has clearance >= sigma; emptiness is not proven";
+  }
+  verify_clearance_vertices(problem, r.feasible);
+  assign_bottom_left(r);
+  return r;
 }
 
 namespace {

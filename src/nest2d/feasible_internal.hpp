@@ -2,6 +2,7 @@
 // runner includes this header (as "src/nest2d/feasible_internal.hpp") for the regularized peer.
 // Number model: exact rationals (no CGAL types here).
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "packoracle/nest2d.hpp"
@@ -37,6 +38,24 @@ Rational octagon_c(const Rational& sigma);
 Polygon clearance_octagon(const Rational& sigma);
 // B ⊕ P by an independent construction: B ∪ ⋃_edges hull(e ⊕ P) (used by the reference).
 Polygon grown_by_octagon_reference(const Polygon& moving, const Rational& sigma);
+
+// σ > 0 when the octagon's F' is empty (issue #14 item 4, docs/feasible.md §4): levels 1..3 of
+// rational unit directions u (the axes, ±u of every input edge normal that is a rational point of
+// the unit circle, and the first-octant points ((1−t²), 2t)/(1+t²) of a t-grid plus a close
+// convergent of tan 22.5°, mirrored into all octants), sorted by angle, deduplicated.
+std::vector<Point2> clearance_directions(const FeasibleProblem& problem, int level);
+// {x : u·x ≤ σ ∀u} ⊇ disk(σ) (tangent at σu) and hull{σu} ⊆ disk(σ); both centrally symmetric.
+Polygon circumscribed_polygon(const std::vector<Point2>& dirs, const Rational& sigma);
+Polygon inscribed_polygon(const std::vector<Point2>& dirs, const Rational& sigma);
+// B ⊕ P (P convex, centrally symmetric, ∋ 0) by the independent construction of the reference.
+Polygon grown_by_polygon_reference(const Polygon& moving, const Polygon& p);
+// The σ > 0 driver shared by both paths. core(G) = the exact σ = 0 feasible set of the moving part
+// G; grow(B, P) = B ⊕ P. F' = core(B ⊕ octagon); if empty, each level tries F_out = core(B ⊕ P_out)
+// ⊆ F_σ (non-empty: the answer, exact = false), F_in = core(B ⊕ P_in) ⊇ F_σ (empty: F_σ = ∅
+// proven, exact = true) and the vertices of F_in checked by satisfies_clearance (one that passes:
+// F = {it}); after the last level the answer is undecided (decided = false).
+FeasibleResult clearance_feasible(const FeasibleProblem& problem, const std::function<Region(const Polygon&)>& core,
+                                  const std::function<Polygon(const Polygon&, const Polygon&)>& grow);
 
 // Exact check of the σ-constraints at one translation: B+v ⊆ S, dist²(B+v, ∂S) ≥ σ² and
 // clearance2(B+v, O_i) ≥ σ² for every obstacle. Used on every output vertex when σ > 0.

@@ -81,37 +81,37 @@ Region reference_core(const Polygon& sheet, const std::vector<Polygon>& obstacle
 
 // B ⊕ P = B ∪ ⋃_{edges e of B} (e ⊕ P) for convex P ∋ 0: a point x = b + u (b ∈ B, u ∈ P) outside
 // B has its segment from b leave B at some q ∈ e, and x = q + (1−t)u ∈ e ⊕ P.
-Polygon grown_by_octagon_reference(const Polygon& moving, const Rational& sigma) {
-  const Polygon oct = clearance_octagon(sigma);
+Polygon grown_by_polygon_reference(const Polygon& moving, const Polygon& p) {
   std::vector<Polygon> parts{moving};
   for (const Ring* r : rings_of(moving))
     for (size_t i = 0; i < r->size(); ++i) {
       const Point2 &a = (*r)[i], &b = (*r)[(i + 1) % r->size()];
       std::vector<Point2> pts;
-      for (const Point2& v : oct.outer) {
+      for (const Point2& v : p.outer) {
         pts.push_back({a.x + v.x, a.y + v.y});
         pts.push_back({b.x + v.x, b.y + v.y});
       }
       parts.push_back(make_polygon(convex_hull(pts), {}));
     }
   std::vector<Polygon> u = union_of(parts);
-  if (u.size() != 1) throw Error(ErrorCode::internal, "feasible_reference: B ⊕ octagon is not one polygon");
+  if (u.size() != 1) throw Error(ErrorCode::internal, "feasible_reference: B ⊕ P is not one polygon");
   return u[0];
+}
+
+Polygon grown_by_octagon_reference(const Polygon& moving, const Rational& sigma) {
+  return grown_by_polygon_reference(moving, clearance_octagon(sigma));
 }
 
 }  // namespace detail
 
 FeasibleResult feasible_set_reference(const FeasibleProblem& problem) {
   if (problem.clearance < 0) throw Error(ErrorCode::invalid_argument, "clearance must be >= 0");
+  if (problem.clearance > 0)
+    return detail::clearance_feasible(
+        problem, [&](const Polygon& g) { return detail::reference_core(problem.sheet, problem.obstacles, g); },
+        detail::grown_by_polygon_reference);
   FeasibleResult r;
-  if (problem.clearance == 0) {
-    r.feasible = detail::reference_core(problem.sheet, problem.obstacles, problem.moving);
-  } else {
-    r.feasible = detail::reference_core(problem.sheet, problem.obstacles,
-                                        detail::grown_by_octagon_reference(problem.moving, problem.clearance));
-    r.exact = false;
-    detail::verify_clearance_vertices(problem, r.feasible);
-  }
+  r.feasible = detail::reference_core(problem.sheet, problem.obstacles, problem.moving);
   detail::assign_bottom_left(r);
   return r;
 }

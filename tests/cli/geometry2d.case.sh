@@ -112,6 +112,20 @@ expect_compact_contains '"bottom_left":["0","0"],"bottom_left_double":[0.0,0.0],
 expect_exit 0 feasible "$C2/clearance_problem.json"
 expect_compact_contains '"bottom_left":["3/2","1/2"],"bottom_left_double":[1.5,0.5],"dimension":2,'
 expect_compact_contains '"clearance":"1/2"}'
+# clearance 1 on a diamond sheet (issue #14 item 4): the octagon's F' is empty, but a placement
+# exists (d² ≥ 2 by hand): a finer circumscribed polygon finds it -> exit 0, exact false (was exit 1)
+expect_exit 0 feasible "$FIX/nest2d/feasible_diamond_clearance.json"
+expect_compact_contains '"dimension":2,"exact":false,"clearance":"1"}'
+expect_compact_lacks '"verdict"'
+# d² < 2: emptiness proven by the inscribed polygon -> exit 1, exact true
+expect_exit 1 feasible "$FIX/nest2d/feasible_diamond_clearance_empty.json"
+expect_compact '{"feasible":{"faces":[],"edges":[],"points":[]},"bottom_left":null,"bottom_left_double":null,"dimension":null,"exact":true,"clearance":"1"}'
+# d − √2 ≈ 4e-40: neither found nor disproven -> undecided, exit 4, never "cannot be placed"
+expect_exit 4 feasible "$FIX/nest2d/feasible_diamond_clearance_undecided.json"
+expect_compact_contains '"exact":false,"clearance":"1","verdict":"undecided","reason":"clearance1:'
+expect_compact_contains 'emptinessisnotproven"}'
+expect_exit 4 feasible "$FIX/nest2d/feasible_diamond_clearance_undecided.json" --svg "$TMP2D/undecided.svg"
+grep -q 'UNDECIDED' "$TMP2D/undecided.svg"; check "feasible --svg says undecided" $?
 expect_exit 0 feasible "$C2/pocket_problem.json" --svg "$TMP2D/feasible.svg"
 grep -q 'bottom-left (3/10, 1/10)' "$TMP2D/feasible.svg" && grep -q 'id="layer-obstacles"' "$TMP2D/feasible.svg"
 check "feasible --svg marks the bottom-left point and draws the obstacles" $?

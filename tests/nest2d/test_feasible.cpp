@@ -50,6 +50,27 @@ void check(const FeasibleProblem& pr, const Region& want, std::optional<Point2> 
 
 const Polygon kB = rect(0, 0, 2, 2);  // the 2×2 moving part of most cases
 
+FeasibleProblem load_problem(const std::string& name) {
+  const Json j = read_json_file(fixture("nest2d/" + name));
+  FeasibleProblem p;
+  p.sheet = read_shape(j.at("sheet"), NumberModel::decimal, std::nullopt, "sheet");
+  for (size_t i = 0; i < j.at("obstacles").size(); ++i)
+    p.obstacles.push_back(read_shape(j.at("obstacles")[i], NumberModel::decimal, long(i), "obstacles"));
+  p.moving = read_shape(j.at("moving"), NumberModel::decimal, std::nullopt, "moving");
+  p.clearance = read_number(j.at("clearance"), NumberModel::decimal, "clearance");
+  return p;
+}
+
+// Diamond fixtures (issue #14 item 4): sheet |x|+|y| ≤ 1+d, part |x|+|y| ≤ 1, σ = 1. Walls and part
+// edges are parallel diagonals; the distance from the wall x+y = 1+d to B+p is (d − (px+py))/√2, so
+// by hand F_σ = {|px|+|py| ≤ d − √2}: non-empty iff d² ≥ 2 (d > 0). The octagon's support along
+// (1,1) is c/√2, c = 1.414214, so F' = {|px|+|py| ≤ d − c} = ∅ whenever d < c.
+// p ∈ F_σ by the hand formula, exactly: e = d − |px| − |py| ≥ 0 and e² ≥ 2.
+bool in_diamond_f_sigma(const Rational& d, const Point2& p) {
+  const Rational e = d - abs(p.x) - abs(p.y);
+  return e >= 0 && e * e >= 2;
+}
+
 }  // namespace
 
 TEST_CASE("feasible: slot of exactly the part's width is a segment (dimension 1)", "[feasible]") {
@@ -227,16 +248,7 @@ TEST_CASE("feasible: tight bottom-left steps of a greedy nester", "[feasible][gr
 // The problem documents in tests/fixtures/nest2d/feasible_*.json (also used by the CLI tests):
 // their exact bottom-left points and dimensions, both paths.
 TEST_CASE("feasible: fixture problem documents", "[feasible]") {
-  auto load = [](const std::string& name) {
-    const Json j = read_json_file(fixture("nest2d/" + name));
-    FeasibleProblem p;
-    p.sheet = read_shape(j.at("sheet"), NumberModel::decimal, std::nullopt, "sheet");
-    for (size_t i = 0; i < j.at("obstacles").size(); ++i)
-      p.obstacles.push_back(read_shape(j.at("obstacles")[i], NumberModel::decimal, long(i), "obstacles"));
-    p.moving = read_shape(j.at("moving"), NumberModel::decimal, std::nullopt, "moving");
-    p.clearance = read_number(j.at("clearance"), NumberModel::decimal, "clearance");
-    return p;
-  };
+  auto load = load_problem;
   struct Want {
     const char* file;
     const char* bl;
@@ -253,5 +265,72 @@ TEST_CASE("feasible: fixture problem documents", "[feasible]") {
     CHECK((ref.bottom_left ? str(*ref.bottom_left) : std::string()) == w.bl);
     CHECK(fast.dimension == w.dim);
     CHECK(ref.dimension == w.dim);
+  }
+}
+
+TEST_CASE("feasible: clearance on a diamond sheet, octagon empty but a placement exists (issue #14 item 4)",
+          "[feasible][clearance]") {
+  const Rational d = Q("1.4142136");  // d² = 2.00000010642496 ≥ 2 > c² … and d < c = 1.414214
+  REQUIRE(d * d >= 2);
+  REQUIRE(d < detail::octagon_c(1));
+  const FeasibleProblem pr = load_problem("feasible_diamond_clearance.json");
+  // the octagon alone finds nothing (this was the whole answer before the fix: exit 1)
+  CHECK(detail::feasible_set_regularized(pr).feasible.empty());
+  CHECK(detail::satisfies_clearance(pr, P(0, 0)));  // the hand-derived witness, exact
+  for (const FeasibleResult& r : {feasible_set(pr), feasible_set_reference(pr)}) {
+    INFO(str(r.feasible));
+    CHECK(r.decided);
+    CHECK_FALSE(r.exact);
+    REQUIRE(r.bottom_left.has_value());
+    CHECK(in_diamond_f_sigma(d, *r.bottom_left));
+    CHECK(detail::satisfies_clearance(pr, *r.bottom_left));
+    // F ⊆ F_σ (convex): every vertex of every part is in the hand-derived set
+    for (const Polygon& f : r.feasible.faces)
+      for (const Point2& v : f.outer) CHECK(in_diamond_f_sigma(d, v));
+    for (const Segment2& e : r.feasible.edges) CHECK((in_diamond_f_sigma(d, e.a) && in_diamond_f_sigma(d, e.b)));
+    for (const Point2& v : r.feasible.points) CHECK(in_diamond_f_sigma(d, v));
+  }
+}
+
+TEST_CASE("feasible: clearance on a diamond sheet, d² < 2: emptiness proven", "[feasible][clearance]") {
+  const Rational d = Q("1.4142135");
+  REQUIRE(d * d < 2);  // by hand F_σ = ∅
+  const FeasibleProblem pr = load_problem("feasible_diamond_clearance_empty.json");
+  for (const FeasibleResult& r : {feasible_set(pr), feasible_set_reference(pr)}) {
+    CHECK(r.decided);
+    CHECK(r.exact);  // the inscribed-polygon superset is empty
+    CHECK(r.feasible.empty());
+    CHECK(r.dimension == -1);
+  }
+}
+
+TEST_CASE("feasible: clearance on a diamond sheet, d − √2 ≈ 4e-40: undecided, never 'cannot be placed'",
+          "[feasible][clearance]") {
+  const FeasibleProblem pr = load_problem("feasible_diamond_clearance_undecided.json");
+  REQUIRE(detail::satisfies_clearance(pr, P(0, 0)));  // a placement exists, so "empty" would be wrong
+  const FeasibleResult r = feasible_set(pr);
+  CHECK(r.feasible.empty());
+  CHECK_FALSE(r.bottom_left.has_value());
+  CHECK_FALSE(r.decided);
+  CHECK_FALSE(r.exact);
+  CHECK(r.undecided_reason.find("emptiness is not proven") != std::string::npos);
+}
+
+TEST_CASE("feasible: clearance polygons bracket the disk", "[feasible][clearance]") {
+  FeasibleProblem pr;
+  pr.sheet = make_polygon({P(0, 0), P(4, 3), P(0, 5)}, {});  // edge (0,0)-(4,3) has length 5: normal (3,-4)/5
+  pr.moving = rect(0, 0, 1, 1);
+  for (int level = 1; level <= 3; ++level) {
+    const auto dirs = detail::clearance_directions(pr, level);
+    for (const Point2& u : dirs) CHECK(u.x * u.x + u.y * u.y == 1);
+    CHECK(std::find(dirs.begin(), dirs.end(), P("3/5", "-4/5")) != dirs.end());
+    CHECK(std::find(dirs.begin(), dirs.end(), P("-3/5", "4/5")) != dirs.end());
+    const Rational s = Q("3/7");
+    const Polygon out = detail::circumscribed_polygon(dirs, s), in = detail::inscribed_polygon(dirs, s);
+    // every vertex of the inner one is on the circle, every edge of the outer one touches it
+    for (const Point2& v : in.outer) CHECK(v.x * v.x + v.y * v.y == s * s);
+    for (size_t i = 0; i < out.outer.size(); ++i)
+      CHECK(squared_distance(P(0, 0), out.outer[i], out.outer[(i + 1) % out.outer.size()]) == s * s);
+    CHECK(out.outer.size() == dirs.size());
   }
 }

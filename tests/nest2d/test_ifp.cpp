@@ -1,8 +1,12 @@
-// IFP kernel (§1.3, issue #2 kernel 2): exact erosion with lower-dimensional parts, and the
-// hull-vertex approximation (not a subset of the IFP on concave sheets).
+// IFP kernel (§1.3, issue #2 kernel 2; issue #14 "tests with teeth"): exact erosion with
+// lower-dimensional parts, and the hull-vertex approximation (not a subset of the IFP on concave
+// sheets). Oracles independent of the IFP code: IFP regions derived by hand (written as predicates
+// on t), and a brute force over a rational grid of translations that checks contains(S, B+t) with
+// the exact predicate of predicates.hpp, the grid containing the boundary of the hand-derived set.
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <functional>
 
 #include "packoracle/booleans.hpp"
 #include "packoracle/nest2d.hpp"
@@ -18,7 +22,6 @@ namespace {
 
 Polygon poly(Ring outer, std::vector<Ring> holes = {}) { return make_polygon(std::move(outer), std::move(holes)); }
 
-
 // p ∈ region ⟺ B+p ⊆ S, at p
 void check_point(const Region& r, const Polygon& s, const Polygon& b, const Point2& p, bool expected) {
   INFO("p = (" << to_string(p.x) << ", " << to_string(p.y) << ")");
@@ -30,7 +33,88 @@ Polygon l_shape(const Rational& s) {  // corridors of width s along both axes, l
   return poly({{0 * s, 0 * s}, {10 * s, 0 * s}, {10 * s, s}, {s, s}, {s, 10 * s}, {0 * s, 10 * s}});
 }
 
+// Brute force over the grid t = (lo + i/q, lo + j/q) ⊆ [lo, hi]²: region membership, the direct
+// predicate contains(S, B+t), and (when given) the hand-derived predicate agree. Returns how many
+// grid points are in the IFP (so a caller can see the grid was not vacuous).
+using Hand = std::function<bool(const Point2&)>;
+int grid_check(const Region& r, const Polygon& s, const Polygon& b, long lo, long hi, long q, const Hand& hand = {}) {
+  int inside = 0;
+  for (long i = lo * q; i <= hi * q; ++i)
+    for (long j = lo * q; j <= hi * q; ++j) {
+      Rational x(i, q), y(j, q);
+      x.canonicalize();
+      y.canonicalize();
+      const Point2 t{x, y};
+      const bool direct = contains(s, translated(b, t));
+      INFO("t = (" << to_string(x) << ", " << to_string(y) << ")");
+      CHECK(contains_point(r, t) == direct);
+      if (hand) CHECK(hand(t) == direct);
+      inside += direct;
+    }
+  return inside;
+}
+
+bool in_closed(const Rational& v, long lo, long hi) { return lo <= v && v <= hi; }
+
 }  // namespace
+
+TEST_CASE("ifp of a concave L sheet, unit square: the L of translations (hand-derived)", "[ifp]") {
+  // S = [0,6]×[0,2] ∪ [0,2]×[0,6]. The unit square at t avoids the notch (2,6]² iff tx+1 ≤ 2 or
+  // ty+1 ≤ 2, so IFP = [0,5]×[0,1] ∪ [0,1]×[0,5].
+  const Polygon s = poly({P(0, 0), P(6, 0), P(6, 2), P(2, 2), P(2, 6), P(0, 6)}), b = rect(0, 0, 1, 1);
+  const Region r = ifp(s, b);
+  CHECK(same_region(r, Region{{poly({P(0, 0), P(5, 0), P(5, 1), P(1, 1), P(1, 5), P(0, 5)})}, {}, {}}));
+  const Hand hand = [](const Point2& t) {
+    return (in_closed(t.x, 0, 5) && in_closed(t.y, 0, 1)) || (in_closed(t.x, 0, 1) && in_closed(t.y, 0, 5));
+  };
+  CHECK(grid_check(r, s, b, -1, 7, 4, hand) > 0);
+}
+
+TEST_CASE("ifp of a U sheet with arms exactly the part's width: a face and two segments (hand-derived)",
+          "[ifp][degenerate]") {
+  // S = [0,7]×[0,2] ∪ [0,2]×[0,5] ∪ [5,7]×[0,5], B = [0,2]×[0,1]. Above y = 2 the part's x-range
+  // [tx, tx+2] must lie in [0,2] or [5,7]: IFP = [0,5]×[0,1] ∪ {0}×[0,4] ∪ {5}×[0,4].
+  const Polygon s = poly({P(0, 0), P(7, 0), P(7, 5), P(5, 5), P(5, 2), P(2, 2), P(2, 5), P(0, 5)}), b = rect(0, 0, 2, 1);
+  const Region r = ifp(s, b);
+  REQUIRE(r.faces.size() == 1);
+  CHECK(area(r.faces[0]) == 5);
+  CHECK(r.edges.size() == 2);
+  const Hand hand = [](const Point2& t) {
+    return (in_closed(t.x, 0, 5) && in_closed(t.y, 0, 1)) || ((t.x == 0 || t.x == 5) && in_closed(t.y, 0, 4));
+  };
+  CHECK(grid_check(r, s, b, -1, 7, 4, hand) > 0);
+  check_point(r, s, b, P("0", "4"), true);
+  check_point(r, s, b, P("0", "4.0000001"), false);
+  check_point(r, s, b, P("0.0000001", "3"), false);
+}
+
+TEST_CASE("ifp of a part with a hole around the sheet's hole: one point (hand-derived)", "[ifp][degenerate]") {
+  // S = [0,5]×[0,3] minus (2,3)×(1,2); B = [0,3]² minus (1,2)²: ty = 0 (height 3), and the bars of B
+  // must miss (2,3): tx+1 ≤ 2 and tx+2 ≥ 3, so IFP = {(1,0)}.
+  const Polygon s = poly({P(0, 0), P(5, 0), P(5, 3), P(0, 3)}, {{P(2, 1), P(2, 2), P(3, 2), P(3, 1)}});
+  const Polygon b = poly({P(0, 0), P(3, 0), P(3, 3), P(0, 3)}, {{P(1, 1), P(1, 2), P(2, 2), P(2, 1)}});
+  const Region r = ifp(s, b);
+  CHECK(same_region(r, Region{{}, {}, {P(1, 0)}}));
+  CHECK(grid_check(r, s, b, -1, 3, 8, [](const Point2& t) { return t == P(1, 0); }) == 1);
+}
+
+TEST_CASE("ifp of a unit square in a triangle: slanted boundary (hand-derived)", "[ifp]") {
+  // S = {x, y ≥ 0, x + y ≤ 8}: the far corner (tx+1, ty+1) must satisfy x + y ≤ 8
+  const Polygon s = poly({P(0, 0), P(8, 0), P(0, 8)}), b = rect(0, 0, 1, 1);
+  const Region r = ifp(s, b);
+  CHECK(same_region(r, Region{{poly({P(0, 0), P(6, 0), P(0, 6)})}, {}, {}}));
+  CHECK(grid_check(r, s, b, -1, 8, 3, [](const Point2& t) { return t.x >= 0 && t.y >= 0 && t.x + t.y <= 6; }) > 0);
+}
+
+TEST_CASE("ifp of an L part in a comb sheet: brute force over the 1/4 grid", "[ifp]") {
+  // teeth of width 1 and 2, a slanted roof; no hand formula, only the direct predicate
+  const Polygon s = poly({P(0, 0), P(9, 0), P(9, 6), P(8, 7), P(7, 7), P(7, 3), P(6, 3), P(6, 7), P(4, 7), P(4, 3),
+                          P(3, 3), P(3, 7), P(0, 7)});
+  const Polygon b = poly({P(0, 0), P(2, 0), P(2, 1), P(1, 1), P(1, 3), P(0, 3)});
+  const Region r = ifp(s, b);
+  CHECK(grid_check(r, s, b, -1, 9, 4) > 0);
+  CHECK(same_region(r, detail::ifp_generic(s, b)));
+}
 
 TEST_CASE("ifp of a rectangle in a rectangular sheet is a box (fast path == generic)", "[ifp]") {
   const Polygon s = rect(0, 0, 10, 4), b = poly({P(1, 1), P(3, 1), P(1, 2)});
@@ -184,18 +268,44 @@ TEST_CASE("ifp_hull equals its arrangement reference, including lower-dimensiona
 }
 
 // Regression: this input made classify_arrangement overflow the stack (CGAL landmark point location).
+// Oracles: the hull IFP is {t : every hull vertex of B + t in S} (locate, the definition), the exact
+// IFP is {t : contains(S, B+t)}; both checked at the region vertices of either and on a grid.
 TEST_CASE("ifp_hull on the input that crashed classify_arrangement", "[ifp]") {
   const Json doc = read_json_file(fixture("nest2d/ifp_hull_classify_crash.json"));
   const Polygon s = read_shape(doc.at("sheet"), NumberModel::decimal, std::nullopt, "sheet");
   const Polygon b = read_shape(doc.at("moving"), NumberModel::decimal, std::nullopt, "moving");
   const Region h = ifp_hull(s, b), r = ifp(s, b);
-  // every probe: in the hull IFP iff all hull vertices land in S; the true IFP iff B+p ⊆ S
-  for (const Polygon& f : h.faces)
-    for (const Point2& v : f.outer) {
-      CHECK(contains_point(h, v));
-      CHECK(contains_point(r, v) == contains(s, translated(b, v)));
+  const Ring hull = convex_hull(b.outer);
+  auto hull_member = [&](const Point2& t) {
+    for (const Point2& v : hull)
+      if (locate(Point2{v.x + t.x, v.y + t.y}, s) == Location::outside) return false;
+    return true;
+  };
+  std::vector<Point2> probes;
+  for (const Region* g : {&h, &r}) {
+    for (const Polygon& f : g->faces)
+      for (size_t i = 0; i < f.outer.size(); ++i) {
+        const Point2 &p = f.outer[i], &q = f.outer[(i + 1) % f.outer.size()];
+        probes.insert(probes.end(), {p, Point2{(p.x + q.x) / 2, (p.y + q.y) / 2}});
+      }
+    for (const Segment2& e : g->edges) probes.insert(probes.end(), {e.a, e.b});
+    for (const Point2& p : g->points) probes.push_back(p);
+  }
+  const Box2 sb = bounding_box(s);
+  for (long i = -16; i <= 16; ++i)
+    for (long j = -16; j <= 16; ++j) {
+      Rational x(i, 16), y(j, 16);
+      x.canonicalize();
+      y.canonicalize();
+      probes.push_back({sb.min.x + (sb.max.x - sb.min.x) * (x + 1) / 2, sb.min.y + (sb.max.y - sb.min.y) * (y + 1) / 2});
     }
-  for (const Polygon& f : r.faces)
-    for (const Point2& v : f.outer) CHECK(contains(s, translated(b, v)));
+  int in_h = 0;
+  for (const Point2& t : probes) {
+    INFO("t = (" << to_string(t.x) << ", " << to_string(t.y) << ")");
+    CHECK(contains_point(h, t) == hull_member(t));
+    CHECK(contains_point(r, t) == contains(s, translated(b, t)));
+    in_h += hull_member(t);
+  }
+  CHECK(in_h > 0);
   CHECK(same_region(h, detail::ifp_hull_reference(s, b)));
 }

@@ -358,6 +358,17 @@ TEST_CASE("feasible properties: independent oracles", "[property][feasible]") {
     RC_TAG(fast.dimension);
   });
 
+  rc::prop("sigma > 0: fast == reference (both with the same polygon ladder, independent cores)", [] {
+    FeasibleProblem pr = gen_grid_instance(2, false);
+    pr.clearance = *rc::gen::element(frac(1, 4), frac(1, 2));
+    const FeasibleResult fast = feasible_set(pr), ref = feasible_set_reference(pr);
+    if (!same_region(fast.feasible, ref.feasible))
+      RC_FAIL(describe(pr) + "\nfast " + str(fast.feasible) + "\nref  " + str(ref.feasible));
+    RC_ASSERT(fast.exact == ref.exact);
+    RC_ASSERT(fast.decided == ref.decided);
+    RC_ASSERT(fast.bottom_left == ref.bottom_left);
+  });
+
   rc::prop("sigma > 0: F is sound (exact clearance at every probed point), a decided empty F has no probed placement",
            [] {
              Frame fr;

@@ -17,6 +17,7 @@
 #include <rapidcheck/catch.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "packoracle/error.hpp"
 #include "src/nest2d/feasible_internal.hpp"
@@ -367,6 +368,40 @@ TEST_CASE("feasible properties: independent oracles", "[property][feasible]") {
     RC_ASSERT(fast.exact == ref.exact);
     RC_ASSERT(fast.decided == ref.decided);
     RC_ASSERT(fast.bottom_left == ref.bottom_left);
+  });
+
+  // Diamond sheet |x|+|y| ≤ σ(1 + d) + c0 around a diamond part |x|+|y| ≤ σ: by hand (docs/feasible.md
+  // §4.1) a placement exists iff d² ≥ 2, and then F_σ = {|px|+|py| ≤ σ(d − √2)}. d is the binary64
+  // √2 moved by up to ±2^12 ulps, or d = 1.4142136 ± small rationals: the octagon never decides.
+  rc::prop("sigma > 0 on diamond sheets: never a false 'empty', never a false placement (hand oracle)", [] {
+    const Rational sigma = *rc::gen::element(frac(1, 1), frac(1, 3), frac(7, 5));
+    Rational d;
+    if (*rc::gen::inRange(0, 2) == 0) {
+      d = Rational(std::nextafter(std::sqrt(2.0), 0.0));
+      for (int k = *rc::gen::element(-1, 1) * *rc::gen::inRange(0, 4097); k != 0; k += (k > 0 ? -1 : 1))
+        d = Rational(std::nextafter(d.get_d(), k > 0 ? 2.0 : 0.0));
+    } else {
+      d = Q("1.4142136") + frac(*rc::gen::element(-1, 1) * *rc::gen::inRange(0, 201), 1000000000);
+    }
+    const Rational a = sigma * (1 + d);
+    FeasibleProblem pr;
+    pr.sheet = make_polygon({{a, 0}, {0, a}, {-a, 0}, {0, -a}}, {});
+    pr.moving = make_polygon({{sigma, 0}, {0, sigma}, {-sigma, 0}, {0, -sigma}}, {});
+    pr.clearance = sigma;
+    const FeasibleResult f = feasible_set(pr);
+    const bool exists = d * d >= 2;
+    auto in_hand = [&](const Point2& p) {  // e = σd − |px| − |py| ≥ σ√2
+      const Rational e = sigma * d - abs(p.x) - abs(p.y);
+      return e >= 0 && e * e >= 2 * sigma * sigma;
+    };
+    RC_ASSERT(!(exists && f.decided && f.feasible.empty()));  // never "cannot be placed" wrongly
+    if (!exists) RC_ASSERT(f.feasible.empty());
+    for (const Polygon& face : f.feasible.faces)
+      for (const Point2& v : face.outer) RC_ASSERT(in_hand(v));
+    for (const Point2& v : f.feasible.points) RC_ASSERT(in_hand(v));
+    RC_CLASSIFY(!f.decided, "undecided");
+    RC_CLASSIFY(f.decided && f.feasible.empty(), "proven empty");
+    RC_CLASSIFY(!f.feasible.empty(), "placed");
   });
 
   rc::prop("sigma > 0: F is sound (exact clearance at every probed point), a decided empty F has no probed placement",

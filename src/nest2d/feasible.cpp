@@ -14,7 +14,8 @@
 //     edge or point meets it. ∂R, ∂A, ∂C_i and the cracks all lie on those segments, so F and R
 //     are constant on every open piece: one exact membership test at its midpoint decides it.
 // σ > 0: B is replaced by B ⊕ P, P ⊇ disk(σ) a rational octagon (conservative, exact = false),
-// and every output vertex is verified exactly against the true clearance σ.
+// and every output vertex is verified exactly against the true clearance σ. An empty result is
+// refined or proven by finer polygons, else undecided (clearance_feasible, issue #14 item 4).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

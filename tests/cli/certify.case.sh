@@ -85,6 +85,10 @@ expect_output_contains 'area in ['
 # issue #14 item 7: a needle of area 5e-700 outside the strip (exit 70 before)
 expect_exit 1 certify "$CF/needle_outside.json"
 expect_output_contains '"kind": "outside_container"'
+# the same needle rotated by 30 degrees: 1e-700 thin, far below the rotation band (1e-75), so
+# no point provably inside the true item exists: undecided (exit 70 before)
+expect_exit 4 certify "$CF/rotated_needle_outside.json"
+expect_output_contains '"check": "containment"'
 # issue #14: --emit-smt refuses what it cannot encode (usage error, exit 2)
 SMT_OUT=$(mktemp /tmp/packoracle_cert_XXXXXX.smt2)
 expect_exit 2 certify "$CF/own_feasible.json" --emit-smt "$SMT_OUT" --spacing 1/2

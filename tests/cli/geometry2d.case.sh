@@ -124,6 +124,9 @@ expect_compact '{"feasible":{"faces":[],"edges":[],"points":[]},"bottom_left":nu
 expect_exit 4 feasible "$FIX/nest2d/feasible_diamond_clearance_undecided.json"
 expect_compact_contains '"exact":false,"clearance":"1","verdict":"undecided","reason":"clearance1:'
 expect_compact_contains 'emptinessisnotproven"}'
+# pocket with a diagonal chamfer: F_σ = {(1,1)} exactly, found by the exact vertex check (was exit 1)
+expect_exit 0 feasible "$FIX/nest2d/feasible_chamfer_pocket_clearance.json"
+expect_compact '{"feasible":{"faces":[],"edges":[],"points":[["1","1"]]},"bottom_left":["1","1"],"bottom_left_double":[1.0,1.0],"dimension":0,"exact":false,"clearance":"1"}'
 expect_exit 4 feasible "$FIX/nest2d/feasible_diamond_clearance_undecided.json" --svg "$TMP2D/undecided.svg"
 grep -q 'UNDECIDED' "$TMP2D/undecided.svg"; check "feasible --svg says undecided" $?
 expect_exit 0 feasible "$C2/pocket_problem.json" --svg "$TMP2D/feasible.svg"

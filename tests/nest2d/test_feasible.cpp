@@ -334,3 +334,24 @@ TEST_CASE("feasible: clearance polygons bracket the disk", "[feasible][clearance
     CHECK(out.outer.size() == dirs.size());
   }
 }
+
+TEST_CASE("feasible: clearance pocket with a diagonal chamfer: the exact point is found by a vertex check",
+          "[feasible][clearance]") {
+  // Sheet [0,3]² with the corner cut through (3, 1+d), (1+d, 3), i.e. x + y = 4 + d, d = √2 rounded up
+  // at 10^-38; B the unit square, σ = 1. By hand: the axis walls force p = (1,1) (3 = 1 + 2σ), and
+  // there the corner (2,2) of B+p is at distance d/√2 ≥ 1 (d² ≥ 2) from the cut, so F_σ = {(1,1)}.
+  // The octagon needs d ≥ c = 1.414214 (F' = ∅), every finer P_out overreaches the diagonal by more
+  // than d − √2 ≈ 4e-40, and the inscribed P_in gives F_in = {(1,1)}, whose vertex check succeeds.
+  const FeasibleProblem pr = load_problem("feasible_chamfer_pocket_clearance.json");
+  REQUIRE(detail::satisfies_clearance(pr, P(1, 1)));                 // the hand witness, exact
+  CHECK_FALSE(detail::satisfies_clearance(pr, P("1", "10000001/10000000")));  // y − 1 > 0: the top wall
+  CHECK(detail::feasible_set_regularized(pr).feasible.empty());        // the octagon alone: "empty"
+  for (const FeasibleResult& r : {feasible_set(pr), feasible_set_reference(pr)}) {
+    CHECK(r.decided);
+    CHECK_FALSE(r.exact);
+    CHECK(same_region(r.feasible, Region{{}, {}, {P(1, 1)}}));
+    REQUIRE(r.bottom_left.has_value());
+    CHECK(*r.bottom_left == P(1, 1));
+    CHECK(r.dimension == 0);
+  }
+}

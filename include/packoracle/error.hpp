@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace packoracle {
 
@@ -47,6 +48,12 @@ enum class ErrorCode {
 const char* to_string(ErrorCode code);
 ExitCode exit_code_for(ErrorCode code);
 
+// Input bytes that are not UTF-8 (issue #14 item 6): JSON output cannot hold them.
+bool is_valid_utf8(std::string_view s);
+// s with every byte that is not part of a valid UTF-8 sequence written as the text "\xNN".
+std::string escape_invalid_utf8(std::string_view s);
+
+// The message is stored with escape_invalid_utf8 applied, so it can always be written as JSON.
 class Error : public std::runtime_error {
  public:
   Error(ErrorCode code, std::string message, std::optional<long> item = std::nullopt,

@@ -16,11 +16,22 @@ using Json = nlohmann::json;            // input DOM (float literals held as str
 using OrderedJson = nlohmann::ordered_json;  // output documents keep their documented key order
 
 // Parses JSON text; every non-integer number literal becomes a string holding its exact text.
+// JSON's own number grammar applies first (`1.`, `.5`, `+1` are json_syntax), then parse_exact;
+// a literal beyond the binary64 range (1e400) is number_too_large.
 Json parse_json_exact(const std::string& text, const std::string& source_name);
 // Reads a file ("-" = standard input) and parses it as above. Throws io_error / json_syntax.
 Json read_json_file(const std::string& path);
+// Throws invalid_argument for a path that is not valid UTF-8 (it could not be echoed), io_error.
 std::string read_text_file(const std::string& path);
-void write_text_file(const std::string& path, const std::string& text);  // "-" = stdout
+// "-" = stdout. Claims the output for the run first (claim_output); if the --time-limit watchdog
+// already holds it, blocks (the watchdog prints "undecided" and ends the process).
+void write_text_file(const std::string& path, const std::string& text);
+
+// Exactly one result document per process (issue #14 item 9): the run and the --time-limit
+// watchdog both claim before printing; the first claim wins, so the other prints nothing.
+// Returns true if `who` holds the claim (now or already).
+enum class OutputClaimant { run, watchdog };
+bool claim_output(OutputClaimant who);
 
 // Number: a JSON integer, a float literal, or a string "3/7" / "0.1"; then the number model.
 Rational read_number(const Json& v, NumberModel model, const std::string& where);
@@ -36,7 +47,8 @@ OrderedJson to_json(const Rational& x);                     // "p/q"
 OrderedJson to_json(const Point2& p);                       // ["x", "y"]
 OrderedJson to_json(const Ring& r);
 OrderedJson to_json(const Polygon& p);                      // {"outer": ..., "holes": ...}
-// Canonical serialisation used by every command (2-space indent, trailing newline).
+// Canonical serialisation used by every command (2-space indent, trailing newline); an invalid
+// UTF-8 byte in a string is written as U+FFFD, never an exception.
 std::string dump(const OrderedJson& doc);
 
 }  // namespace packoracle

@@ -20,17 +20,20 @@ enum class NumberModel { decimal, binary64, binary32 };
 NumberModel parse_number_model(std::string_view name);  // throws Error(invalid_argument)
 const char* to_string(NumberModel model);
 
-// Limits on input numbers: larger values are rejected as number_too_large (never a hang).
-constexpr int kMaxDecimalExponent = 4000;    // |e| in "1.5e-12"
+// Limits on the exact reduced value of an input number: outside them it is rejected as
+// number_too_large (never a hang; the exponent's size alone never decides).
 constexpr double kMaxAbsCoordinate = 1e15;   // |x| must be <= 10^15
 constexpr size_t kMaxNumberBits = 4096;      // bits of numerator or denominator
 
-// Parses "-12.5e-3", "3", "+0.25", ".5", "3/7", "-3/7" exactly. Throws Error(bad_number /
-// number_too_large). No whitespace, no "nan"/"inf", no hex.
+// Parses the number grammar of docs/formats.md exactly:
+//   [+-] ( digits [. [digits]] | . digits ) [(e|E) [+-] digits]   or   [+-] digits / digits
+// ("-12.5e-3", "3", "1.", ".5", "1e0000001", "3/7"). Throws Error(bad_number / number_too_large).
+// No whitespace, no "nan"/"inf", no hex.
 Rational parse_exact(std::string_view text);
 
-// Rounds an exact value to the nearest binary64/binary32 value (ties to even) and returns that
-// float's exact value. decimal returns x unchanged. Throws number_too_large on overflow.
+// Rounds an exact value to the nearest binary64/binary32 value (ties to even, rounded once onto
+// the format's grid, subnormals included) and returns that float's exact value. decimal returns
+// x unchanged. Throws number_too_large on overflow.
 Rational apply_number_model(const Rational& x, NumberModel model);
 
 // p/q reduced. Use this, never mpq_class(p, q): GMP does not reduce that one, and a non-reduced

@@ -41,6 +41,57 @@ ExitCode exit_code_for(ErrorCode code) {
   }
 }
 
+// Length of the valid UTF-8 sequence starting at s[i] (RFC 3629: no overlong forms, no
+// surrogates, at most U+10FFFF), or 0 if s[i] does not start one.
+static size_t utf8_sequence_length(std::string_view s, size_t i) {
+  const auto at = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = at(i);
+  if (c < 0x80) return 1;
+  size_t n;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c == 0xE0) n = 3, lo = 0xA0;
+  else if (c == 0xED) n = 3, hi = 0x9F;
+  else if (c >= 0xE1 && c <= 0xEF) n = 3;
+  else if (c == 0xF0) n = 4, lo = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3) n = 4;
+  else if (c == 0xF4) n = 4, hi = 0x8F;
+  else return 0;
+  if (i + n > s.size()) return 0;
+  if (at(i + 1) < lo || at(i + 1) > hi) return 0;
+  for (size_t k = 2; k < n; ++k)
+    if (at(i + k) < 0x80 || at(i + k) > 0xBF) return 0;
+  return n;
+}
+
+bool is_valid_utf8(std::string_view s) {
+  for (size_t i = 0; i < s.size();) {
+    const size_t n = utf8_sequence_length(s, i);
+    if (n == 0) return false;
+    i += n;
+  }
+  return true;
+}
+
+std::string escape_invalid_utf8(std::string_view s) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size();) {
+    const size_t n = utf8_sequence_length(s, i);
+    if (n == 0) {
+      const auto c = static_cast<unsigned char>(s[i++]);
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out.append(s.substr(i, n));
+      i += n;
+    }
+  }
+  return out;
+}
+
 static std::string render(ErrorCode code, const std::string& message, std::optional<long> item,
                           std::optional<long> vertex) {
   std::string s = std::string(to_string(code));
@@ -50,8 +101,8 @@ static std::string render(ErrorCode code, const std::string& message, std::optio
 }
 
 Error::Error(ErrorCode code, std::string message, std::optional<long> item, std::optional<long> vertex)
-    : std::runtime_error(render(code, message, item, vertex)),
-      code_(code), message_(std::move(message)), item_(item), vertex_(vertex) {}
+    : std::runtime_error(render(code, escape_invalid_utf8(message), item, vertex)),
+      code_(code), message_(escape_invalid_utf8(message)), item_(item), vertex_(vertex) {}
 
 Error Error::with_item(long item) const {
   return item_ ? *this : Error(code_, message_, item, vertex_);

@@ -1,9 +1,12 @@
 // Exact JSON reader (issue #2: "nlohmann-json with its number-string callback").
 #include "packoracle/json_io.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "packoracle/error.hpp"
@@ -50,14 +53,18 @@ class ExactSax : public nlohmann::json_sax<Json> {
     return true;
   }
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
+    // 406: a literal beyond the binary64 range (1e400), so |x| > 10^15: the number limit, not syntax.
+    too_large_ = ex.id == 406;
     error_ = "at byte " + std::to_string(pos) + ": " + ex.what();
     return false;
   }
   const std::string& error() const { return error_; }
+  bool too_large() const { return too_large_; }
 
  private:
   std::vector<Json*> stack_;
   std::string key_, error_;
+  bool too_large_ = false;
   Json* place(Json v) {
     if (stack_.empty()) {
       root = std::move(v);
@@ -85,12 +92,15 @@ Json parse_json_exact(const std::string& text, const std::string& source_name) {
   if (!ok) {
     const std::string why = sax.error().empty() ? "invalid JSON" : sax.error();
     // nlohmann rejects NaN/Infinity literals as syntax errors: say so plainly.
-    throw Error(ErrorCode::json_syntax, source_name + ": " + why);
+    throw Error(sax.too_large() ? ErrorCode::number_too_large : ErrorCode::json_syntax, source_name + ": " + why);
   }
   return std::move(sax.root);
 }
 
 std::string read_text_file(const std::string& path) {
+  // A name JSON cannot echo is refused before use (issue #14 item 6): typed error, exit 3.
+  if (!is_valid_utf8(path))
+    throw Error(ErrorCode::invalid_argument, "file name '" + path + "' is not valid UTF-8");
   if (path == "-") {
     std::ostringstream ss;
     ss << std::cin.rdbuf();
@@ -103,7 +113,17 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
+bool claim_output(OutputClaimant who) {
+  static std::atomic<int> owner{0};  // 0 none, else 1 + OutputClaimant
+  int expected = 0;
+  const int me = 1 + static_cast<int>(who);
+  return owner.compare_exchange_strong(expected, me) || expected == me;
+}
+
 void write_text_file(const std::string& path, const std::string& text) {
+  // The watchdog already printed "undecided" and is ending the process: print nothing.
+  if (!claim_output(OutputClaimant::run))
+    for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
   if (path == "-") {
     std::cout << text;
     std::cout.flush();
@@ -207,7 +227,11 @@ OrderedJson to_json(const Polygon& p) {
   return o;
 }
 
-std::string dump(const OrderedJson& doc) { return doc.dump(2) + "\n"; }
+// Invalid UTF-8 cannot reach here from input (the parser and read_text_file reject it, Error
+// escapes it); `replace` makes a missed path print U+FFFD instead of throwing (issue #14 item 6).
+std::string dump(const OrderedJson& doc) {
+  return doc.dump(2, ' ', false, OrderedJson::error_handler_t::replace) + "\n";
+}
 
 }  // namespace packoracle
 

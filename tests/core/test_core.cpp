@@ -33,7 +33,7 @@ TEST_CASE("decimal parser is exact", "[core]") {
 }
 
 TEST_CASE("decimal parser rejects malformed numbers with bad_number", "[core]") {
-  for (const char* s : {"", "nan", "NaN", "inf", "-inf", "1e", "1e+", ".", "1.", "0x10", "1/0", "1 ", " 1", "1..2",
+  for (const char* s : {"", "nan", "NaN", "inf", "-inf", "1e", "1e+", ".", "0x10", "1/0", "1 ", " 1", "1..2",
                         "1/2/3", "--1", "1e5.5", "/3"}) {
     INFO(s);
     CHECK(code_of([&] { parse_exact(s); }) == ErrorCode::bad_number);

@@ -175,6 +175,7 @@ ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
     auto resolve = [&](const std::string& p) { return p.empty() || fs::path(p).is_absolute() ? p : (base / p).lexically_normal().string(); };
     j.layout_abs = resolve(j.layout);
     j.instance_abs = resolve(j.instance);
+    j.layout = escape_invalid_utf8(j.layout);  // echoed in "file": JSON needs UTF-8 (issue #14 item 6)
     jobs.push_back(std::move(j));
   }
   std::vector<std::string> lines(jobs.size());

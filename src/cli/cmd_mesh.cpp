@@ -11,10 +11,6 @@
 
 namespace packoracle::cli {
 
-void add_certify3d_command(CLI::App& app, Runner& runner);
-// Weak default so the tool links while certify3d is being written (part B supplies the strong one).
-__attribute__((weak)) void add_certify3d_command(CLI::App&, Runner&) {}
-
 namespace {
 
 // --format text: one "key: value" line per top-level member (values as compact JSON).

@@ -26,6 +26,9 @@ inline void add_numbers_option(CLI::App* sub, std::string& value) {
 void add_validate_command(CLI::App& app, Runner& runner);
 void add_geometry2d_commands(CLI::App& app, Runner& runner);  // nfp, ifp, feasible (cmd_geometry2d.cpp)
 void add_certify_command(CLI::App& app, Runner& runner);      // certify (cmd_certify.cpp)
-void add_geometry3d_commands(CLI::App& app, Runner& runner);  // mesh-check, certify3d, proxy-check, heightmap-check
+void add_geometry3d_commands(CLI::App& app, Runner& runner);  // mesh-check, proxy-check, heightmap-check, certify3d (cmd_mesh.cpp)
+void add_certify3d_command(CLI::App& app, Runner& runner);    // certify3d (cmd_certify3d.cpp)
+// Each is defined exactly once in its cmd_*.cpp and linked normally (no weak stubs, issue #14):
+// a missing file is a link error, never a binary without the subcommand.
 
 }  // namespace packoracle::cli

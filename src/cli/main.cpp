@@ -1,19 +1,17 @@
 // packoracle — command-line entry point. Exit codes (issue #2): 0 ok, 1 negative answer,
 // 2 usage, 3 invalid input, 4 undecided, 70 internal.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "packoracle/json_io.hpp"
 #include "src/cli/commands.hpp"
 
 using namespace packoracle;
-
-// Weak defaults so the tool links while a layer's commands are still being written.
-__attribute__((weak)) void packoracle::cli::add_geometry2d_commands(CLI::App&, Runner&) {}
-__attribute__((weak)) void packoracle::cli::add_certify_command(CLI::App&, Runner&) {}
-__attribute__((weak)) void packoracle::cli::add_geometry3d_commands(CLI::App&, Runner&) {}
 
 static void report(const Error& e) {
   OrderedJson err = OrderedJson::object();
@@ -23,18 +21,34 @@ static void report(const Error& e) {
   err["vertex"] = e.vertex() ? OrderedJson(*e.vertex()) : OrderedJson(nullptr);
   OrderedJson doc = OrderedJson::object();
   doc["error"] = std::move(err);
-  std::cout << dump(doc);
+  write_text_file("-", dump(doc));  // claims the output first (issue #14 item 9)
   std::cerr << "packoracle: error: " << e.what() << "\n";
+}
+
+// --time-limit above this is no limit (31 years; also keeps the nanosecond deadline in range).
+constexpr double kMaxWatchedSeconds = 1e9;
+
+// SECONDS: a decimal number >= 0 or "inf"; NaN, negative, hex, empty and trailing text are refused.
+static std::optional<double> parse_seconds(const std::string& s) {
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0])) || s.find_first_of("xX") != std::string::npos)
+    return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (*end != '\0' || std::isnan(v) || v < 0) return std::nullopt;
+  return v;
 }
 
 int main(int argc, char** argv) {
   CLI::App app{"packoracle: exact-arithmetic oracle for irregular 2D nesting and 3D stone packing"};
   app.set_version_flag("--version", std::string("packoracle ") + PACKORACLE_VERSION);
   app.require_subcommand(1);
-  double time_limit = 0;
-  app.add_option("--time-limit", time_limit,
-                 "Give up after SECONDS of wall time: print an undecided document and exit 4 (never a hang)")
-      ->check(CLI::NonNegativeNumber);
+  std::string time_limit_text;
+  app.add_option("--time-limit", time_limit_text,
+                 "Give up after SECONDS of wall time: print an undecided document and exit 4 (never a hang); "
+                 "above 1e9 (or inf) = no limit")
+      ->check(CLI::Validator(
+          [](std::string& s) { return parse_seconds(s) ? std::string() : "--time-limit needs a number >= 0 (or inf), not '" + s + "'"; },
+          "SECONDS"));
   cli::Runner runner;
   cli::add_validate_command(app, runner);
   cli::add_geometry2d_commands(app, runner);
@@ -46,10 +60,16 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : static_cast<int>(ExitCode::usage);
   }
-  if (time_limit > 0) {
+  const double time_limit = time_limit_text.empty() ? 0 : *parse_seconds(time_limit_text);
+  if (time_limit > 0 && time_limit <= kMaxWatchedSeconds) {
     // Resource limit (design card): a watchdog answers "undecided" instead of letting a run hang.
-    std::thread([time_limit] {
-      std::this_thread::sleep_for(std::chrono::duration<double>(time_limit));
+    // The deadline is integer nanoseconds (<= 1e18, no overflow); the output claim makes "finished"
+    // vs "timed out" one atomic decision, so exactly one document is printed (issue #14 item 9).
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::nanoseconds(static_cast<long long>(std::ceil(time_limit * 1e9)));
+    std::thread([deadline, time_limit] {
+      std::this_thread::sleep_until(deadline);
+      if (!claim_output(OutputClaimant::watchdog)) return;  // the run's document is out
       OrderedJson doc = OrderedJson::object();
       doc["verdict"] = "undecided";
       OrderedJson err = OrderedJson::object();

@@ -3,7 +3,10 @@ find_package(rapidcheck REQUIRED)
 
 # One Catch2 executable per layer (tests/<layer>/*.cpp); unit, property and corpus tests are
 # selected by tag: [property] RapidCheck properties (fixed seed, printed by tests/main.cpp),
-# [corpus] tests on ../shared/data (skip with a message when PACKORACLE_DATA is absent).
+# [corpus] tests on ../shared/data. A test without its data or solver calls PACKORACLE_SKIP
+# (tests/test_support.hpp): "SKIP: reason" and exit 77, which CTest reports as Skipped (not
+# passed); .ci/run fails on any skip. <layer>.properties_fresh reruns the properties with a seed
+# drawn at run time (printed as RC_PARAMS=...), so new cases are tried on every run (issue #14).
 add_library(packoracle_test_main OBJECT main.cpp)
 target_link_libraries(packoracle_test_main PUBLIC Catch2::Catch2)
 
@@ -25,6 +28,11 @@ function(packoracle_tests layer)
   add_test(NAME ${layer}.properties COMMAND ${exe} "[property]")
   set_tests_properties(${layer}.properties PROPERTIES ENVIRONMENT "${PACKORACLE_RC_PARAMS}")
   add_test(NAME ${layer}.corpus COMMAND ${exe} "[corpus]")
+  add_test(NAME ${layer}.properties_fresh COMMAND /bin/sh -c
+    "RC_PARAMS=\"seed=$(od -An -N4 -tu4 /dev/urandom | tr -d ' ') max_success=200 verbose_progress=0\" exec \"$0\" '[property]'"
+    $<TARGET_FILE:${exe}>)
+  set_tests_properties(${layer}.unit ${layer}.properties ${layer}.corpus ${layer}.properties_fresh
+                       PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 
 packoracle_tests(core packoracle_core)

@@ -1,12 +1,22 @@
 // Helpers shared by the test files.
 #pragma once
 #include <cstdlib>
+#include <sstream>
 #include <string>
 
 #include "packoracle/json_io.hpp"
 #include "packoracle/shape.hpp"
 
 namespace packoracle::test {
+
+// Use in a test body (or a void helper): records the skip and returns.
+#define PACKORACLE_SKIP(reason)                                                             \
+  do {                                                                                     \
+    std::ostringstream packoracle_skip_reason_;                                            \
+    packoracle_skip_reason_ << reason;                                                     \
+    ::packoracle::test::note_skip(packoracle_skip_reason_.str());                          \
+    return;                                                                                \
+  } while (0)
 
 inline Rational Q(const char* s) { return parse_exact(s); }
 inline Point2 P(const char* x, const char* y) { return {Q(x), Q(y)}; }
@@ -24,6 +34,10 @@ inline std::string data_root() {
   return PACKORACLE_DATA_DEFAULT;
 }
 inline std::string fixture(const std::string& name) { return std::string(PACKORACLE_FIXTURES) + "/" + name; }
+
+// Skipped is not passed (issue #14): prints "SKIP: reason" and makes the test executable exit 77
+// (CTest SKIP_RETURN_CODE) unless a test failed; .ci/run fails on any skip. Defined in tests/main.cpp.
+void note_skip(const std::string& reason);
 
 }  // namespace packoracle::test
 

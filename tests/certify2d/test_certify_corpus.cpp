@@ -72,8 +72,7 @@ struct Outcome {
 void run_corpus(NumberModel model) {
   const std::string root = test::data_root() + "/esicup/solutions";
   if (!std::filesystem::exists(root + "/exact_check.csv")) {
-    WARN("skipping: " << root << "/exact_check.csv not found (set PACKORACLE_DATA)");
-    return;
+    PACKORACLE_SKIP(root << "/exact_check.csv not found (set PACKORACLE_DATA)");
   }
   const std::vector<Row> rows = read_csv(root + "/exact_check.csv");
   REQUIRE(rows.size() == 726);
@@ -131,8 +130,7 @@ TEST_CASE("corpus: every sparrow solution matches the f32_* columns (binary32)",
 TEST_CASE("corpus: Frahan claimed layouts, pair counts cross-checked with Booleans", "[corpus]") {
   const std::string root = test::data_root() + "/frahan2d";
   if (!std::filesystem::exists(root)) {
-    WARN("skipping: " << root << " not found (set PACKORACLE_DATA)");
-    return;
+    PACKORACLE_SKIP(root << " not found (set PACKORACLE_DATA)");
   }
   long layouts = 0;
   for (const char* name : {"pack2dstudy_boundary_Lhole40.json", "pack2dstudy_hard_3holes90.json", "pack2dstudy_oversub60.json",

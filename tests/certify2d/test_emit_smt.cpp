@@ -54,13 +54,14 @@ std::string verdict(const Polygon& container, const std::vector<Polygon>& items)
   auto z3 = solve(smt, "z3");
   if (!z3) return "skip";
   if (auto cvc5 = solve(smt, "cvc5")) CHECK(*cvc5 == *z3);
+  else ::packoracle::test::note_skip("cvc5 not installed: SMT cross-check skipped");
   return *z3;
 }
 
 #define REQUIRE_VERDICT(container, items, expected)                      \
   do {                                                                   \
     const std::string v_ = verdict(container, items);                    \
-    if (v_ == "skip") { WARN("z3 not installed: SMT check skipped"); return; } \
+    if (v_ == "skip") PACKORACLE_SKIP("z3 not installed: SMT check skipped"); \
     CHECK(v_ == expected);                                               \
   } while (0)
 
@@ -137,7 +138,7 @@ TEST_CASE("emit_smt: output form, determinism and the item limit", "[smt]") {
 // Cross-check against the direct exact predicates on random small layouts on a coarse grid
 // (so that touching, shared edges and vertex contacts are frequent). Fixed seed.
 TEST_CASE("emit_smt: verdicts equal interiors_overlap/contains on random layouts", "[smt]") {
-  if (!have("z3")) { WARN("z3 not installed: SMT check skipped"); return; }
+  if (!have("z3")) PACKORACLE_SKIP("z3 not installed: SMT check skipped");
   std::mt19937 rng(20261213);
   auto coord = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   const std::vector<Polygon> containers{rect(0, 0, 4, 4), L_sheet(),

@@ -225,8 +225,7 @@ Rational stats_volume(const std::string& file) {
 
 TEST_CASE("certify3d corpus: ETH scene with a known overlap, separations and a stack", "[corpus][certify3d]") {
   if (!std::filesystem::exists(eth("0000.obj"))) {
-    WARN("skipped: " << eth("0000.obj") << " not found (set PACKORACLE_DATA)");
-    return;
+    PACKORACLE_SKIP(eth("0000.obj") << " not found (set PACKORACLE_DATA)");
   }
   const Mesh m0 = read_mesh(eth("0000.obj")), m1 = read_mesh(eth("0068.obj"));
   const Box3 b0 = bounding_box(m0), b1 = bounding_box(m1);
@@ -349,8 +348,7 @@ TEST_CASE("certify3d corpus: an invalid stone is reported (typed error) and its 
           "[corpus][certify3d]") {
   const std::string e = data_root() + "/stones3d/edge_cases/";
   if (!std::filesystem::exists(e + "epfl_ex18_stone_153_open_selfintersecting.obj")) {
-    WARN("skipped: " << e << " not found (set PACKORACLE_DATA)");
-    return;
+    PACKORACLE_SKIP(e << " not found (set PACKORACLE_DATA)");
   }
   const std::string doc = R"({"container": {"box": {"min": [-100, -100, -100], "max": [100, 100, 100]}}, "stones": [)"
       R"({"id": "open", "mesh": ")" + e + R"(epfl_ex18_stone_153_open_selfintersecting.obj"},)"

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 namespace {
 bool have(const std::string& dir) {
   if (fs::is_directory(dir)) return true;
-  WARN("skipped: data folder " << dir << " not found (set PACKORACLE_DATA)");
+  test::note_skip("data folder " + dir + " not found (set PACKORACLE_DATA)");
   return false;
 }
 // drops unused vertices (test helper; the library never repairs)

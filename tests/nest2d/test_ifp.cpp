@@ -153,8 +153,7 @@ TEST_CASE("ifp_hull ⊄ ifp on the shared frahan2d counterexample", "[corpus][if
   const std::string path = data_root() + "/frahan2d/synthetic_hull_ifp_concave_counterexample.json";
   std::ifstream probe(path);
   if (!probe) {
-    WARN("skipped: " << path << " not found (set PACKORACLE_DATA)");
-    return;
+    PACKORACLE_SKIP(path << " not found (set PACKORACLE_DATA)");
   }
   const Json doc = read_json_file(path);
   const Polygon s = read_shape(doc.at("sheet"), NumberModel::decimal, std::nullopt, "sheet");

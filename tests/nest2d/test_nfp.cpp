@@ -219,8 +219,7 @@ TEST_CASE("ESICUP shapes0 part pairs with cracks: nfp equals the reference", "[c
   const std::string path = data_root() + "/esicup/instances/spp/shapes0.json";
   std::ifstream probe(path);
   if (!probe) {
-    WARN("skipped: " << path << " not found (set PACKORACLE_DATA)");
-    return;
+    PACKORACLE_SKIP(path << " not found (set PACKORACLE_DATA)");
   }
   const Json doc = read_json_file(path);
   std::vector<Polygon> rot;  // part k at quarter turn q is rot[4k + q]

@@ -1,6 +1,9 @@
 // core/: exact decimal parser, number models, canonical output, typed errors (issue #2).
 #include <catch2/catch.hpp>
 
+#include <string>
+#include <vector>
+
 #include "packoracle/error.hpp"
 #include "packoracle/json_io.hpp"
 #include "tests/test_support.hpp"
@@ -90,4 +93,37 @@ TEST_CASE("floor_mod reduces angles exactly", "[core]") {
   CHECK(floor_mod(Q("-180"), 360) == 180);
   CHECK(floor_mod(Q("720"), 360) == 0);
   CHECK(to_string(floor_mod(Q("-0.5"), 360)) == "719/2");
+}
+
+// Issue #14 item 6: input bytes that are not UTF-8 are escaped in every Error message, so the
+// error document can always be written (nlohmann's dump throws on invalid UTF-8).
+TEST_CASE("invalid UTF-8 is escaped as \\xNN; valid UTF-8 is kept", "[core]") {
+  struct Row {
+    std::string in, out;
+  };
+  const std::vector<Row> rows = {
+      {"abc", "abc"},
+      {"\xc3\xa9", "\xc3\xa9"},                          // é
+      {"\xe2\x82\xac", "\xe2\x82\xac"},                  // €
+      {"\xf0\x9d\x84\x9e", "\xf0\x9d\x84\x9e"},          // U+1D11E
+      {"\xff", "\\xFF"},
+      {"a\x80" "b", "a\\x80b"},                          // lone continuation byte
+      {"\xc3", "\\xC3"},                                 // truncated 2-byte sequence
+      {"\xe2\x82", "\\xE2\\x82"},                        // truncated 3-byte sequence
+      {"\xc0\xaf", "\\xC0\\xAF"},                        // overlong '/'
+      {"\xe0\x80\xaf", "\\xE0\\x80\\xAF"},               // overlong, 3 bytes
+      {"\xed\xa0\x80", "\\xED\\xA0\\x80"},               // UTF-16 surrogate U+D800
+      {"\xf4\x90\x80\x80", "\\xF4\\x90\\x80\\x80"},      // above U+10FFFF
+      {"\xf5\x80\x80\x80", "\\xF5\\x80\\x80\\x80"},
+  };
+  for (const Row& r : rows) {
+    INFO(r.out);
+    CHECK(escape_invalid_utf8(r.in) == r.out);
+    CHECK(is_valid_utf8(r.in) == (r.in == r.out));
+  }
+  const Error e(ErrorCode::bad_number, "'1\xff' is not a number");
+  CHECK(e.message() == "'1\\xFF' is not a number");
+  CHECK(std::string(e.what()) == "bad_number: '1\\xFF' is not a number");
+  CHECK_NOTHROW(OrderedJson(e.message()).dump());
+  CHECK(e.with_item(3).message() == e.message());
 }

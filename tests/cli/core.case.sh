@@ -109,6 +109,15 @@ for args in "validate $T/shape$B.json" "validate $T/none$B.json" "certify $T/lay
   # shellcheck disable=SC2086
   expect_exit 3 $args; expect_output_contains '"code": "invalid_argument"'; expect_output_contains '\\xFF'; expect_utf8 "$args"
 done
+# the other subcommands read files the same way (read_text_file)
+for args in "nfp $T/shape$B.json $FIX/shapes/square_with_hole.json" "ifp $FIX/shapes/square_with_hole.json $T/shape$B.json" \
+            "feasible $T/none$B.json" "proxy-check $T/cube$B.obj --pieces $FIX/geom3d/cube.obj" \
+            "proxy-check $FIX/geom3d/cube.obj --pieces $T/cube$B.obj" "heightmap-check $T/cube$B.obj --pitch 1" \
+            "certify --instance $T/none$B.json $FIX/certify2d/mini.solution.json"; do
+  # shellcheck disable=SC2086
+  expect_exit 3 $args; expect_output_contains '"code": "invalid_argument"'; expect_utf8 "$args"
+done
+expect_exit 3 heightmap-check "$FIX/geom3d/cube.obj" --pitch 1 --pose "{\"translation$B\": [0,0,0]}"; expect_utf8 "--pose"
 expect_exit 3 validate --numbers binary32 "-o" "$T/out.json" "$T/shape$B.json"; expect_utf8 "-o with a bad input name"
 # certify --batch: the bad entry gets its own error line; the other entries are still certified.
 printf 'layout%s.json\nown_feasible.json\n' "$B" > "$T/list.txt"

@@ -173,7 +173,7 @@ TEST_CASE("emit_smt: verdicts equal interiors_overlap/contains on random layouts
 // exactly when certify says feasible, on random small layouts with zones and min_quality, wrong
 // demand and disallowed orientations (fixed seed). Before, zones and demand were not encoded.
 TEST_CASE("emit_smt_certificate: unsat iff the certify verdict is feasible", "[smt]") {
-  if (!have("z3")) { WARN("z3 not installed: SMT check skipped"); return; }
+  if (!have("z3")) PACKORACLE_SKIP("z3 not installed: SMT check skipped");
   std::mt19937 rng(20261214);
   auto coord = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   int feasible = 0, infeasible = 0, zone_fail = 0, count_fail = 0;

@@ -1,6 +1,7 @@
 // packoracle/mesh.hpp — triangle meshes of stones and containers (§2, issue #4).
-// Number model: exact rationals. Coordinates are read from the file's TEXT with parse_exact
-// (optionally reinterpreted by a NumberModel), never through a double.
+// Number model: exact rationals. Text coordinates are read from the file's TEXT with parse_exact,
+// binary ones (binary PLY / STL) as the exact value of the stored binary32/binary64 number; both
+// are then reinterpreted by the NumberModel. Never rounded through a double.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -26,15 +27,16 @@ struct Mesh {
   std::vector<std::array<std::uint32_t, 3>> faces;  // triangles, indices into vertices (0-based)
 };
 
-// Reads OBJ, PLY (ASCII), OFF or STL (ASCII) by file extension; polygons with more than 3 vertices
-// are fan-triangulated only if planar and strictly convex (exact check), else mesh_syntax. Throws Error(mesh_syntax,
-// io_error, bad_number, number_too_large) naming the line.
+// Reads OBJ, PLY (ASCII, binary little/big endian), OFF or STL (ASCII, or binary when the size is
+// 84 + 50·n) by file extension; polygons with more than 3 vertices are fan-triangulated only if
+// planar and strictly convex (exact check), else mesh_syntax. Throws Error(mesh_syntax, io_error,
+// bad_number, number_too_large) naming the line (binary bodies: the byte offset).
 Mesh read_mesh(const std::string& path, NumberModel model = NumberModel::decimal);
 void write_off(const Mesh& m, const std::string& path);
 void write_obj(const Mesh& m, const std::string& path);
 
 // --- additions (part A) ----------------------------------------------------------------------
-// Same as read_mesh on text already in memory; `format` is "obj", "ply", "off" or "stl";
+// Same as read_mesh on the file's bytes already in memory; `format` is "obj", "ply", "off" or "stl";
 // `source_name` is used in error messages ("NAME:LINE: ...").
 Mesh read_mesh_text(const std::string& text, const std::string& format, const std::string& source_name,
                     NumberModel model = NumberModel::decimal);

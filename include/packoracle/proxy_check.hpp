@@ -1,6 +1,7 @@
 // packoracle/proxy_check.hpp — exact check of a convex-decomposition collision proxy (issue #4).
-// Number model: exact rationals. The Booleans are CGAL corefinement on Surface_mesh<Epeck>
-// (src/geom3d/proxy_cgal.cpp); volumes are exact signed-tetrahedra sums of the result meshes.
+// Number model: exact rationals. The union of the pieces is a CGAL corefinement Boolean on
+// Surface_mesh<Epeck> (src/geom3d/proxy_cgal.cpp); vol(mesh ∩ union) is the exact corefinement
+// patch sum of certify3d (no manifold result needed); all volumes are exact signed-tetrahedra sums.
 #pragma once
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@ struct ProxyReport {
 };
 
 // Every input must be a valid closed solid (require_valid_solid; item = -1 for the mesh, piece
-// index for a piece). Throws resource_limit if a corefinement cannot produce a manifold result.
+// index for a piece). Throws resource_limit if the union of several pieces is not a manifold.
 ProxyReport proxy_check(const Mesh& mesh, const std::vector<Mesh>& pieces);
 OrderedJson to_json(const ProxyReport& r);
 

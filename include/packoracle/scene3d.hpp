@@ -27,8 +27,12 @@ struct Pose {
   Rational det_minus_one;              // det R − 1
 };
 
-// Exact rotation of a rational quaternion: R = M(q)/|q|². Throws invalid_argument for q = 0.
-Matrix3 quaternion_matrix(const std::array<Rational, 4>& q);
+// The one pose reader (scenes and heightmap-check --pose): {"quaternion": [w,x,y,z] | "matrix":
+// [[..],[..],[..]], "translation": [x,y,z]}, every number exact. A quaternion gives R =
+// quaternion_to_matrix(q) (mesh.hpp); a matrix is applied as given and assessed (assess_rigidity).
+// Throws invalid_argument for q = 0 and for det R ≤ 0: a reflection (or a collapse) is not a rigid
+// motion (issue #14); wrong_type / bad_number / unknown_key for malformed input.
+Pose read_pose(const Json& v, NumberModel model, const std::string& where);
 // Fills rigid / orthonormality_deviation / det_minus_one from pose.rotation.
 void assess_rigidity(Pose& pose);
 Point3 apply(const Pose& pose, const Point3& v);

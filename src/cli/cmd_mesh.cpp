@@ -7,6 +7,7 @@
 #include "packoracle/mesh.hpp"
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/proxy_check.hpp"
+#include "packoracle/scene3d.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {
@@ -38,56 +39,22 @@ void add_format_option(CLI::App* sub, std::string& value) {
       ->default_val("json");
 }
 
-// A pose as in the scene format: {"quaternion": [w,x,y,z] | "matrix": [[..],[..],[..]], "translation": [x,y,z]}
-struct Pose {
-  Matrix3 r;
-  Point3 t;
-  bool rigid = true;
+// --pose: the scene format's pose, read by the one pose reader (scene3d.hpp read_pose; issue #14).
+struct PoseArg {
+  Pose pose;
   OrderedJson doc;
 };
 
-Pose read_pose(const std::string& text, NumberModel model) {
-  const Json j = parse_json_exact(text, "--pose");
-  check_keys(j, {"quaternion", "matrix", "translation"}, "--pose");
-  Pose p;
-  for (auto& row : p.r)
-    for (auto& e : row) e = 0;
-  p.r[0][0] = p.r[1][1] = p.r[2][2] = 1;
-  p.t = {0, 0, 0};
-  if (j.contains("quaternion") && j.contains("matrix"))
-    throw Error(ErrorCode::invalid_argument, "--pose: give either quaternion or matrix, not both");
-  if (j.contains("quaternion")) {
-    const Json& q = j["quaternion"];
-    if (!q.is_array() || q.size() != 4) throw Error(ErrorCode::wrong_type, "--pose: quaternion must be [w,x,y,z]");
-    p.r = quaternion_to_matrix(read_number(q[0], model, "quaternion"), read_number(q[1], model, "quaternion"),
-                               read_number(q[2], model, "quaternion"), read_number(q[3], model, "quaternion"));
-  } else if (j.contains("matrix")) {
-    const Json& m = j["matrix"];
-    if (!m.is_array() || m.size() != 3) throw Error(ErrorCode::wrong_type, "--pose: matrix must be 3x3");
-    for (int a = 0; a < 3; ++a) {
-      if (!m[a].is_array() || m[a].size() != 3) throw Error(ErrorCode::wrong_type, "--pose: matrix must be 3x3");
-      for (int b = 0; b < 3; ++b) p.r[a][b] = read_number(m[a][b], model, "matrix");
-    }
-    // applied as given; reported "not_rigid" unless R Rᵀ = I and det R = 1 exactly
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        const Rational d = p.r[a][0] * p.r[b][0] + p.r[a][1] * p.r[b][1] + p.r[a][2] * p.r[b][2];
-        if (d != (a == b ? 1 : 0)) p.rigid = false;
-      }
-    if (determinant(p.r) != 1) p.rigid = false;
-  }
-  if (j.contains("translation")) {
-    const Json& t = j["translation"];
-    if (!t.is_array() || t.size() != 3) throw Error(ErrorCode::wrong_type, "--pose: translation must be [x,y,z]");
-    p.t = {read_number(t[0], model, "translation"), read_number(t[1], model, "translation"),
-           read_number(t[2], model, "translation")};
-  }
+PoseArg read_pose_arg(const std::string& text, NumberModel model) {
+  PoseArg p;
+  p.pose = read_pose(parse_json_exact(text, "--pose"), model, "--pose");
   OrderedJson rows = OrderedJson::array();
-  for (const auto& row : p.r) rows.push_back(OrderedJson::array({to_json(row[0]), to_json(row[1]), to_json(row[2])}));
+  for (const auto& row : p.pose.rotation)
+    rows.push_back(OrderedJson::array({to_json(row[0]), to_json(row[1]), to_json(row[2])}));
   p.doc = OrderedJson::object();
   p.doc["matrix"] = rows;
-  p.doc["translation"] = to_json(p.t);
-  p.doc["rigid"] = p.rigid ? "rigid" : "not_rigid";
+  p.doc["translation"] = to_json(p.pose.translation);
+  p.doc["rigid"] = p.pose.rigid ? "rigid" : "not_rigid";
   return p;
 }
 
@@ -194,8 +161,8 @@ void add_heightmap_check(CLI::App& app, Runner& runner) {
       OrderedJson pose = nullptr;
       require_valid_solid(m, 0);
       if (!opts->pose.empty()) {
-        const Pose p = read_pose(opts->pose, model);
-        m = transformed(m, p.r, p.t);
+        const PoseArg p = read_pose_arg(opts->pose, model);
+        m = posed(m, p.pose);
         pose = p.doc;
       }
       const HeightmapReport r = heightmap_check(m, h);

@@ -3,6 +3,8 @@
 // Errors are Error(mesh_syntax | io_error | bad_number | number_too_large) naming "FILE:LINE".
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
 
@@ -17,15 +19,15 @@ struct Reader {
   std::string source;
   NumberModel model;
   long line = 0;
+  long byte = -1;  // in a binary body, errors name the byte offset instead of the line
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw Error(ErrorCode::mesh_syntax, source + ":" + std::to_string(line) + ": " + what);
-  }
+  std::string where() const { return source + (byte >= 0 ? ": byte " + std::to_string(byte) : ":" + std::to_string(line)); }
+  [[noreturn]] void fail(const std::string& what) const { throw Error(ErrorCode::mesh_syntax, where() + ": " + what); }
   Rational number(const std::string& tok) const {
     try {
       return apply_number_model(parse_exact(tok), model);
     } catch (const Error& e) {
-      throw Error(e.code(), source + ":" + std::to_string(line) + ": " + e.message());
+      throw Error(e.code(), where() + ": " + e.message());
     }
   }
   long integer(const std::string& tok, const char* what) const {
@@ -218,24 +220,138 @@ Mesh read_off(const std::string& text, Reader& rd) {
   return m;
 }
 
+// --- binary input (issue #14): little/big-endian PLY and binary STL --------------------------
+
+// Byte cursor over a binary body; every read is bounds-checked (truncation -> mesh_syntax).
+struct Bytes {
+  const std::string& data;
+  std::size_t pos;
+  bool big_endian;
+  Reader& rd;
+  [[noreturn]] void fail(const std::string& what) const {
+    rd.byte = static_cast<long>(pos);
+    rd.fail(what);
+  }
+  std::size_t remaining() const { return data.size() - pos; }
+  // n ≤ 8 bytes as an unsigned integer in the file's byte order
+  std::uint64_t raw(int n, const char* what) {
+    if (remaining() < static_cast<std::size_t>(n)) fail(std::string("unexpected end of file reading ") + what);
+    std::uint64_t v = 0;
+    for (int k = 0; k < n; ++k) {
+      const std::uint64_t b = static_cast<unsigned char>(data[pos + (big_endian ? k : n - 1 - k)]);
+      v = (v << 8) | b;
+    }
+    pos += static_cast<std::size_t>(n);
+    return v;
+  }
+};
+
+enum class PlyType { i8, u8, i16, u16, i32, u32, f32, f64 };
+
+bool ply_type(const std::string& t, PlyType& out) {
+  static const std::pair<const char*, PlyType> names[] = {
+      {"char", PlyType::i8},   {"int8", PlyType::i8},     {"uchar", PlyType::u8},    {"uint8", PlyType::u8},
+      {"short", PlyType::i16}, {"int16", PlyType::i16},   {"ushort", PlyType::u16},  {"uint16", PlyType::u16},
+      {"int", PlyType::i32},   {"int32", PlyType::i32},   {"uint", PlyType::u32},    {"uint32", PlyType::u32},
+      {"float", PlyType::f32}, {"float32", PlyType::f32}, {"double", PlyType::f64},  {"float64", PlyType::f64}};
+  for (const auto& [n, ty] : names)
+    if (t == n) return out = ty, true;
+  return false;
+}
+int ply_size(PlyType t) {
+  switch (t) {
+    case PlyType::i8: case PlyType::u8: return 1;
+    case PlyType::i16: case PlyType::u16: return 2;
+    case PlyType::i32: case PlyType::u32: case PlyType::f32: return 4;
+    case PlyType::f64: return 8;
+  }
+  return 1;
+}
+bool ply_is_float(PlyType t) { return t == PlyType::f32 || t == PlyType::f64; }
+
+// The exact value of a finite binary32/binary64 number, then the number model (issue #14).
+Rational exact_float(double d, const Bytes& b) {
+  if (!std::isfinite(d)) b.fail("non-finite coordinate");
+  Rational x(d);  // mpq_set_d: exact for every finite double (and so for every float)
+  try {
+    check_number_limits(x, std::to_string(d));
+    return apply_number_model(x, b.rd.model);
+  } catch (const Error& e) {
+    b.rd.byte = static_cast<long>(b.pos);
+    throw Error(e.code(), b.rd.where() + ": " + e.message());
+  }
+}
+
+// One binary PLY value: integers exactly; floats exactly (binary32 widened to double exactly).
+Rational ply_value(Bytes& b, PlyType t) {
+  const std::uint64_t v = b.raw(ply_size(t), "a PLY value");
+  switch (t) {
+    case PlyType::i8: return Rational(static_cast<long>(static_cast<std::int8_t>(v)));
+    case PlyType::u8: return Rational(static_cast<unsigned long>(v));
+    case PlyType::i16: return Rational(static_cast<long>(static_cast<std::int16_t>(v)));
+    case PlyType::u16: return Rational(static_cast<unsigned long>(v));
+    case PlyType::i32: return Rational(static_cast<long>(static_cast<std::int32_t>(v)));
+    case PlyType::u32: return Rational(static_cast<unsigned long>(v));
+    case PlyType::f32: {
+      float f;
+      const std::uint32_t u = static_cast<std::uint32_t>(v);
+      std::memcpy(&f, &u, 4);
+      return exact_float(static_cast<double>(f), b);
+    }
+    case PlyType::f64: {
+      double d;
+      std::memcpy(&d, &v, 8);
+      return exact_float(d, b);
+    }
+  }
+  return Rational(0);
+}
+long ply_integer(Bytes& b, PlyType t, const char* what) {
+  if (ply_is_float(t)) b.fail(std::string(what) + " has a floating-point type");
+  const Rational x = ply_value(b, t);
+  return x.get_num().get_si();  // ≤ 32 bits, fits
+}
+
+struct PlyProperty {
+  std::string name;
+  bool is_list = false;
+  PlyType type = PlyType::f32, count_type = PlyType::u8;
+};
+struct PlyElement {
+  std::string name;
+  long count = 0;
+  std::vector<PlyProperty> props;
+};
+
 Mesh read_ply(const std::string& text, Reader& rd) {
-  Tokens tk(text, rd);
-  auto t = tk.line_tokens(false);
-  if (t.empty() || t[0] != "ply") rd.fail("PLY file must start with 'ply'");
-  struct Element {
-    std::string name;
-    long count = 0;
-    std::vector<std::pair<std::string, bool>> props;  // name, is_list
-  };
-  std::vector<Element> elements;
-  bool ascii = false;
-  for (;;) {
-    t = tk.line_tokens(false);
-    if (t.empty()) rd.fail("PLY header without end_header");
-    if (t[0] == "end_header") break;
+  // Header: text lines up to "end_header"; the body starts right after its line break.
+  enum class Fmt { none, ascii, le, be } fmt = Fmt::none;
+  std::vector<PlyElement> elements;
+  std::size_t pos = 0;
+  bool ended = false;
+  while (pos < text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    const std::size_t next = eol == std::string::npos ? text.size() : eol + 1;
+    std::string line = text.substr(pos, (eol == std::string::npos ? text.size() : eol) - pos);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    pos = next;
+    ++rd.line;
+    const auto t = split(line);
+    if (rd.line == 1) {
+      if (t.size() != 1 || t[0] != "ply") rd.fail("PLY file must start with 'ply'");
+      continue;
+    }
+    if (t.empty()) continue;
+    if (t[0] == "end_header") {
+      ended = true;
+      break;
+    }
     if (t[0] == "format") {
-      if (t.size() < 2 || t[1] != "ascii") rd.fail("only ASCII PLY is supported");
-      ascii = true;
+      if (t.size() < 2) rd.fail("bad format line");
+      if (t[1] == "ascii") fmt = Fmt::ascii;
+      else if (t[1] == "binary_little_endian") fmt = Fmt::le;
+      else if (t[1] == "binary_big_endian") fmt = Fmt::be;
+      else rd.fail("unknown PLY format '" + t[1] + "'");
     } else if (t[0] == "comment" || t[0] == "obj_info") {
     } else if (t[0] == "element") {
       if (t.size() != 3) rd.fail("bad element line");
@@ -243,24 +359,37 @@ Mesh read_ply(const std::string& text, Reader& rd) {
       if (elements.back().count < 0) rd.fail("negative element count");
     } else if (t[0] == "property") {
       if (elements.empty()) rd.fail("property before element");
-      if (t.size() == 5 && t[1] == "list") elements.back().props.push_back({t[4], true});
-      else if (t.size() == 3) elements.back().props.push_back({t[2], false});
-      else rd.fail("bad property line");
+      PlyProperty pr;
+      if (t.size() == 5 && t[1] == "list") {
+        pr.is_list = true, pr.name = t[4];
+        if (!ply_type(t[2], pr.count_type) || !ply_type(t[3], pr.type)) rd.fail("unknown PLY property type");
+        if (ply_is_float(pr.count_type)) rd.fail("a list count must have an integer type");
+      } else if (t.size() == 3) {
+        pr.name = t[2];
+        if (!ply_type(t[1], pr.type)) rd.fail("unknown PLY property type '" + t[1] + "'");
+      } else {
+        rd.fail("bad property line");
+      }
+      elements.back().props.push_back(pr);
     } else {
       rd.fail("unknown PLY header line '" + t[0] + "'");
     }
   }
-  if (!ascii) rd.fail("PLY format line missing");
+  if (!ended) rd.fail("PLY header without end_header");
+  if (fmt == Fmt::none) rd.fail("PLY format line missing");
   Mesh m;
-  bool have_vertices = false, have_faces = false;
-  for (const Element& e : elements) {
+  bool have_vertices = false;
+  const long header_lines = rd.line;
+  Tokens tk(text.substr(pos), rd);  // ASCII body only
+  Bytes bytes{text, pos, fmt == Fmt::be, rd};
+  for (const PlyElement& e : elements) {
     int xi = -1, yi = -1, zi = -1, li = -1;
     for (size_t p = 0; p < e.props.size(); ++p) {
-      if (!e.props[p].second) {
-        if (e.props[p].first == "x") xi = static_cast<int>(p);
-        if (e.props[p].first == "y") yi = static_cast<int>(p);
-        if (e.props[p].first == "z") zi = static_cast<int>(p);
-      } else if (e.props[p].first == "vertex_indices" || e.props[p].first == "vertex_index") {
+      if (!e.props[p].is_list) {
+        if (e.props[p].name == "x") xi = static_cast<int>(p);
+        if (e.props[p].name == "y") yi = static_cast<int>(p);
+        if (e.props[p].name == "z") zi = static_cast<int>(p);
+      } else if (e.props[p].name == "vertex_indices" || e.props[p].name == "vertex_index") {
         li = static_cast<int>(p);
       }
     }
@@ -268,33 +397,71 @@ Mesh read_ply(const std::string& text, Reader& rd) {
     if (is_vertex && (xi < 0 || yi < 0 || zi < 0)) rd.fail("vertex element without x, y, z");
     if (is_face && li < 0) rd.fail("face element without vertex_indices");
     if (is_face && !have_vertices) rd.fail("face element before vertex element");
+    if (is_face && ply_is_float(e.props[li].type)) rd.fail("vertex_indices must have an integer type");
+    if (fmt != Fmt::ascii) {  // every row takes at least min_row bytes: reject counts the file cannot hold
+      std::uint64_t min_row = 0;
+      for (const PlyProperty& pr : e.props) min_row += static_cast<std::uint64_t>(ply_size(pr.is_list ? pr.count_type : pr.type));
+      if (e.count > 0 && (min_row == 0 || static_cast<std::uint64_t>(e.count) > bytes.remaining() / min_row))
+        bytes.fail("element '" + e.name + "' announces " + std::to_string(e.count) + " rows, more than the file holds");
+    }
     for (long r = 0; r < e.count; ++r) {
-      t = tk.line_tokens(false);
-      if (t.empty()) rd.fail("unexpected end of file in element '" + e.name + "'");
-      size_t pos = 0;
-      std::vector<std::string> scalars(e.props.size());
+      std::vector<Rational> scalars(e.props.size());
       std::vector<long> list;
-      for (size_t p = 0; p < e.props.size(); ++p) {
-        if (pos >= t.size()) rd.fail("too few values in element '" + e.name + "'");
-        if (e.props[p].second) {
-          const long n = rd.integer(t[pos++], "list size");
-          if (n < 0 || pos + static_cast<size_t>(n) > t.size()) rd.fail("bad list");
-          for (long k = 0; k < n; ++k) {
-            if (static_cast<int>(p) == li) list.push_back(rd.integer(t[pos], "vertex index"));
-            ++pos;
+      if (fmt != Fmt::ascii) {
+        for (size_t p = 0; p < e.props.size(); ++p) {
+          const PlyProperty& pr = e.props[p];
+          if (!pr.is_list) {
+            scalars[p] = ply_value(bytes, pr.type);
+            continue;
           }
-        } else {
-          scalars[p] = t[pos++];
+          const long n = ply_integer(bytes, pr.count_type, "list count");
+          if (n < 0 || static_cast<std::uint64_t>(n) * ply_size(pr.type) > bytes.remaining())
+            bytes.fail("list of " + std::to_string(n) + " values does not fit in the file");
+          for (long k = 0; k < n; ++k) {
+            if (static_cast<int>(p) == li) list.push_back(ply_integer(bytes, pr.type, "vertex index"));
+            else ply_value(bytes, pr.type);
+          }
+        }
+      } else {
+        auto t = tk.line_tokens(false);
+        rd.line += header_lines;
+        if (t.empty()) rd.fail("unexpected end of file in element '" + e.name + "'");
+        size_t q = 0;
+        std::vector<std::string> words(e.props.size());
+        for (size_t p = 0; p < e.props.size(); ++p) {
+          if (q >= t.size()) rd.fail("too few values in element '" + e.name + "'");
+          if (e.props[p].is_list) {
+            const long n = rd.integer(t[q++], "list size");
+            if (n < 0 || q + static_cast<size_t>(n) > t.size()) rd.fail("bad list");
+            for (long k = 0; k < n; ++k) {
+              if (static_cast<int>(p) == li) list.push_back(rd.integer(t[q], "vertex index"));
+              ++q;
+            }
+          } else {
+            words[p] = t[q++];
+          }
+        }
+        if (q != t.size()) rd.fail("too many values in element '" + e.name + "'");
+        if (is_vertex) {
+          scalars[xi] = rd.number(words[xi]), scalars[yi] = rd.number(words[yi]), scalars[zi] = rd.number(words[zi]);
         }
       }
-      if (pos != t.size()) rd.fail("too many values in element '" + e.name + "'");
-      if (is_vertex) m.vertices.push_back({rd.number(scalars[xi]), rd.number(scalars[yi]), rd.number(scalars[zi])});
-      if (is_face) add_polygon(rd, m, list);
+      if (is_vertex) m.vertices.push_back({scalars[xi], scalars[yi], scalars[zi]});
+      if (is_face) {
+        if (fmt != Fmt::ascii) rd.byte = static_cast<long>(bytes.pos);
+        add_polygon(rd, m, list);
+      }
     }
     have_vertices |= is_vertex;
-    have_faces |= is_face;
   }
-  if (!tk.line_tokens(false).empty()) rd.fail("trailing data after the announced elements");
+  if (fmt == Fmt::ascii) {
+    if (!tk.line_tokens(false).empty()) {
+      rd.line += header_lines;
+      rd.fail("trailing data after the announced elements");
+    }
+  } else if (bytes.remaining() != 0) {
+    bytes.fail(std::to_string(bytes.remaining()) + " bytes of trailing data after the announced elements");
+  }
   return m;
 }
 
@@ -304,10 +471,50 @@ bool less3(const Point3& a, const Point3& b) {
   return a.z < b.z;
 }
 
+// Binary STL (issue #14): 80-byte header, uint32 n, n × 50 bytes; recognised by the size rule
+// 84 + 50·n == file size (a binary header may itself start with "solid").
+bool is_binary_stl(const std::string& text) {
+  if (text.size() < 84) return false;
+  std::uint64_t n = 0;
+  for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(text[80 + k]);
+  return 84 + 50 * n == text.size();
+}
+
+Mesh read_stl_binary(const std::string& text, Reader& rd) {
+  Bytes b{text, 80, false, rd};
+  const std::uint64_t n = b.raw(4, "the triangle count");
+  Mesh m;
+  std::map<Point3, std::uint32_t, bool (*)(const Point3&, const Point3&)> index(less3);
+  for (std::uint64_t f = 0; f < n; ++f) {
+    b.pos += 12;  // the normal is not used (the vertex order defines the orientation)
+    std::vector<long> idx;
+    for (int k = 0; k < 3; ++k) {
+      Rational c[3];
+      for (auto& x : c) x = ply_value(b, PlyType::f32);
+      Point3 p{c[0], c[1], c[2]};
+      auto [it, fresh] = index.emplace(p, static_cast<std::uint32_t>(m.vertices.size()));
+      if (fresh) m.vertices.push_back(p);
+      idx.push_back(it->second);
+    }
+    b.pos += 2;  // attribute byte count
+    rd.byte = static_cast<long>(b.pos);
+    add_polygon(rd, m, idx);
+  }
+  return m;
+}
+
 Mesh read_stl(const std::string& text, Reader& rd) {
   Tokens tk(text, rd);
   auto t = tk.line_tokens(false);
-  if (t.empty() || t[0] != "solid") rd.fail("only ASCII STL ('solid ...') is supported");
+  if (t.empty() || t[0] != "solid") {
+    std::string got = "(" + std::to_string(text.size()) + " bytes";
+    if (text.size() >= 84) {
+      std::uint64_t n = 0;
+      for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(text[80 + k]);
+      got += ", " + std::to_string(n) + " triangles announced";
+    }
+    rd.fail("neither ASCII STL ('solid ...') nor binary STL of size 84 + 50·n " + got + ")");
+  }
   Mesh m;
   std::map<Point3, std::uint32_t, bool (*)(const Point3&, const Point3&)> index(less3);
   auto expect = [&](std::initializer_list<const char*> words) {
@@ -376,7 +583,7 @@ Mesh read_mesh_text(const std::string& text, const std::string& format, const st
   if (format == "obj") return read_obj(text, rd);
   if (format == "off") return read_off(text, rd);
   if (format == "ply") return read_ply(text, rd);
-  if (format == "stl") return read_stl(text, rd);
+  if (format == "stl") return is_binary_stl(text) ? read_stl_binary(text, rd) : read_stl(text, rd);
   throw Error(ErrorCode::mesh_syntax, source_name + ": unknown mesh format '" + format + "'");
 }
 

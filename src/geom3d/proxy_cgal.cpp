@@ -12,6 +12,7 @@
 
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/proxy_check.hpp"
+#include "src/pack3d/solid_ops.hpp"
 
 namespace packoracle {
 namespace {
@@ -103,8 +104,12 @@ ProxyReport proxy_check(const Mesh& mesh, const std::vector<Mesh>& pieces) {
     u = mesh_union(u, p);
   }
   r.union_volume = mesh_volume(u);
-  r.missed_volume = mesh_volume(mesh_difference(mesh, u));
-  r.false_volume = mesh_volume(mesh_difference(u, mesh));
+  // Issue #14 item 8: vol(M ∩ U) by the corefinement patch sums (no manifold Boolean result is
+  // needed, so M ⊆ U touching U's surface — e.g. U = conv M — is decided), then
+  // vol(M \ U) = vol M − vol(M ∩ U) and vol(U \ M) = vol U − vol(M ∩ U).
+  const Rational common = detail3d::intersect_solids(mesh, u, false).volume;
+  r.missed_volume = r.mesh_volume - common;
+  r.false_volume = r.union_volume - common;
   return r;
 }
 

@@ -135,7 +135,7 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
                  s.bbox.max.y <= scene.box.max.y && scene.box.min.z <= s.bbox.min.z && s.bbox.max.z <= scene.box.max.z;
     } else if (s.mesh_valid) {
       // Inside the closed container C ⟺ vol(S ∩ C) = vol(S) (exact corefinement, §containment).
-      s.inside = detail3d::intersect_solids(st.placed, scene.container_mesh).volume == s.volume;
+      s.inside = detail3d::intersect_solids(st.placed, scene.container_mesh, false).volume == s.volume;
     }
   });
 

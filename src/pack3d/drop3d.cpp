@@ -187,6 +187,9 @@ Mesh shifted_down(const Mesh& m, const Rational& t) {
 
 MeshView::MeshView(const Mesh& m) : mesh(&m) {
   vbox.resize(m.vertices.size());
+  used.assign(m.vertices.size(), 0);
+  for (const auto& f : m.faces)
+    for (auto v : f) used[v] = 1;
   box = empty_box();
   for (std::size_t i = 0; i < m.vertices.size(); ++i) {
     const Point3& p = m.vertices[i];
@@ -237,7 +240,7 @@ std::vector<std::pair<Rational, DropEvent>> drop_candidates(const MeshView& A, c
     Grid g(B.fbox, B.box);
     for (std::size_t i = 0; i < ma.vertices.size(); ++i) {
       const DBox& vb = A.vbox[i];
-      if (!xy_overlap(vb, B.box)) continue;
+      if (!A.used[i] || !xy_overlap(vb, B.box)) continue;
       g.query(vb, [&](std::uint32_t f) {
         if (sgn(B.face_det_xy[f]) == 0 || !double_z_possible(vb, B.fbox[f], stop_hi)) return;
         Rational z;
@@ -251,7 +254,7 @@ std::vector<std::pair<Rational, DropEvent>> drop_candidates(const MeshView& A, c
     Grid g(A.fbox, A.box);
     for (std::size_t i = 0; i < mb.vertices.size(); ++i) {
       const DBox& vb = B.vbox[i];
-      if (!xy_overlap(vb, A.box)) continue;
+      if (!B.used[i] || !xy_overlap(vb, A.box)) continue;
       g.query(vb, [&](std::uint32_t f) {
         if (sgn(A.face_det_xy[f]) == 0 || !double_z_possible(A.fbox[f], vb, stop_hi)) return;
         Rational z;
@@ -303,6 +306,7 @@ std::optional<DropHit> drop_time(const MeshView& A, const MeshView& B, bool comp
     const Mesh& mb = *B.mesh;
     for (std::size_t i = 0; i < ma.vertices.size(); ++i) {
       const DBox& vb = A.vbox[i];
+      if (!A.used[i]) continue;
       if (!complement && (vb.hi[2] - tlo < B.box.lo[2] || !xy_overlap(vb, B.box))) continue;
       const Point3& v = ma.vertices[i];
       const int s = sb->side({v.x, v.y, v.z - t});
@@ -311,12 +315,12 @@ std::optional<DropHit> drop_time(const MeshView& A, const MeshView& B, bool comp
     if (!complement) {
       for (std::size_t i = 0; i < mb.vertices.size(); ++i) {
         const DBox& vb = B.vbox[i];
-        if (vb.hi[2] + thi < A.box.lo[2] || !xy_overlap(vb, A.box)) continue;
+        if (!B.used[i] || vb.hi[2] + thi < A.box.lo[2] || !xy_overlap(vb, A.box)) continue;
         const Point3& w = mb.vertices[i];
         if (sa->side({w.x, w.y, w.z + t}) > 0) return true;
       }
     }
-    const SolidIntersection x = intersect_solids(shifted_down(ma, t), mb);
+    const SolidIntersection x = intersect_solids(shifted_down(ma, t), mb, false);
     return complement ? x.volume < A.volume : sgn(x.volume) > 0;
   };
   for (std::size_t j = 0; j < c.size(); ++j) {

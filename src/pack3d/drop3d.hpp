@@ -22,6 +22,7 @@ struct MeshView {
   explicit MeshView(const Mesh& m);
   const Mesh* mesh;
   std::vector<std::array<std::uint32_t, 2>> edges;  // unique undirected edges, sorted
+  std::vector<char> used;  // vertex referenced by a face (issue #14 item 3: others are not solid)
   std::vector<DBox> vbox, fbox, ebox;
   std::vector<Rational> face_det_xy;  // orient2d of the face's xy projection
   DBox box;

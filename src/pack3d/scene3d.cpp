@@ -9,19 +9,6 @@
 
 namespace packoracle {
 
-Matrix3 quaternion_matrix(const std::array<Rational, 4>& q) {
-  const Rational &w = q[0], &x = q[1], &y = q[2], &z = q[3];
-  const Rational n = w * w + x * x + y * y + z * z;  // |q|², exact; R = M(q)/|q|² is exactly orthonormal
-  if (n == 0) throw Error(ErrorCode::invalid_argument, "pose.quaternion is zero");
-  Matrix3 m;
-  m[0] = {Rational(w * w + x * x - y * y - z * z), Rational(2 * (x * y - w * z)), Rational(2 * (x * z + w * y))};
-  m[1] = {Rational(2 * (x * y + w * z)), Rational(w * w - x * x + y * y - z * z), Rational(2 * (y * z - w * x))};
-  m[2] = {Rational(2 * (x * z - w * y)), Rational(2 * (y * z + w * x)), Rational(w * w - x * x - y * y + z * z)};
-  for (auto& row : m)
-    for (auto& e : row) e /= n;
-  return m;
-}
-
 void assess_rigidity(Pose& pose) {
   const Matrix3& r = pose.rotation;
   Rational dev = 0;
@@ -32,8 +19,7 @@ void assess_rigidity(Pose& pose) {
       Rational a = abs(g);
       if (a > dev) dev = a;
     }
-  const Rational det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
-                       r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+  const Rational det = determinant(r);
   pose.orthonormality_deviation = dev;
   pose.det_minus_one = det - 1;
   pose.rigid = dev == 0 && det == 1;
@@ -67,6 +53,19 @@ Point3 read_point3(const Json& v, NumberModel model, const std::string& where) {
           read_number(v[2], model, where + "[2]")};
 }
 
+std::string resolve(const std::string& base_dir, const std::string& p) {
+  std::filesystem::path path(p);
+  if (path.is_absolute() || base_dir.empty()) return path.lexically_normal().string();
+  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+const std::string& read_string(const Json& v, const std::string& where) {
+  if (!v.is_string()) throw Error(ErrorCode::wrong_type, where + " must be a string");
+  return v.get_ref<const std::string&>();
+}
+
+}  // namespace
+
 Pose read_pose(const Json& v, NumberModel model, const std::string& where) {
   check_keys(v, {"quaternion", "matrix", "translation"}, where);
   Pose pose;
@@ -83,7 +82,7 @@ Pose read_pose(const Json& v, NumberModel model, const std::string& where) {
       pose.quaternion[i] = read_number(q[i], model, where + ".quaternion[" + std::to_string(i) + "]");
     pose.kind = Pose::Kind::quaternion;
     try {
-      pose.rotation = quaternion_matrix(pose.quaternion);
+      pose.rotation = quaternion_to_matrix(pose.quaternion[0], pose.quaternion[1], pose.quaternion[2], pose.quaternion[3]);
     } catch (const Error& e) {
       throw Error(e.code(), where + ": " + e.message());
     }
@@ -98,24 +97,15 @@ Pose read_pose(const Json& v, NumberModel model, const std::string& where) {
             read_number(m[i][j], model, where + ".matrix[" + std::to_string(i) + "][" + std::to_string(j) + "]");
     }
     pose.kind = Pose::Kind::matrix;
+    if (sgn(determinant(pose.rotation)) <= 0)
+      throw Error(ErrorCode::invalid_argument,
+                  where + ".matrix has det " + to_string(determinant(pose.rotation)) +
+                      " <= 0: a reflection or collapse is not a rigid motion");
   }
   if (v.contains("translation")) pose.translation = read_point3(v["translation"], model, where + ".translation");
   assess_rigidity(pose);
   return pose;
 }
-
-std::string resolve(const std::string& base_dir, const std::string& p) {
-  std::filesystem::path path(p);
-  if (path.is_absolute() || base_dir.empty()) return path.lexically_normal().string();
-  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
-}
-
-const std::string& read_string(const Json& v, const std::string& where) {
-  if (!v.is_string()) throw Error(ErrorCode::wrong_type, where + " must be a string");
-  return v.get_ref<const std::string&>();
-}
-
-}  // namespace
 
 Scene read_scene_json(const Json& doc, const std::string& base_dir, NumberModel model) {
   Scene s;

@@ -30,11 +30,13 @@ struct SolidIntersection {
   std::optional<Point3> witness;  // strictly inside A and B, verified exactly (iff volume > 0)
 };
 
-// Exact A ∩ B for two closed, outward, self-intersection-free triangle meshes.
-// Method (docs/certify3d.md §pairs): Epeck do_intersect; if the surfaces meet, corefine copies
-// and sum the signed tetrahedra of the faces of A inside B, faces of B inside A, and coplanar
-// faces of A whose coplanar partner in B has the same orientation (each patch classified exactly).
-SolidIntersection intersect_solids(const Mesh& a, const Mesh& b);
+// Exact A ∩ B for two closed, outward, self-intersection-free triangle meshes (any number of
+// shells; unused vertices are ignored). Method (docs/certify3d.md §pairs): Epeck do_intersect; if
+// the surfaces meet, corefine copies; then sum the signed tetrahedra of the patches of A inside B,
+// of B inside A, and of A on ∂B with the same orientation (each patch — a whole shell when the
+// surfaces do not meet — classified exactly at a face centroid). With want_witness, an exact
+// witness is constructed whenever the volume is positive (no search, no iteration cap).
+SolidIntersection intersect_solids(const Mesh& a, const Mesh& b, bool want_witness = true);
 
 // Second, independent exact method (for cross-checks in tests): CGAL's
 // corefine_and_compute_intersection on Epeck, then the exact signed volume of the output mesh.

@@ -114,30 +114,37 @@ int coplanar_orientation(const SM& a, FI fa, const P3& c, const SM& b, const std
   throw Error(ErrorCode::internal, "corefinement: a boundary patch has no coplanar partner face");
 }
 
-// A point strictly inside both solids near the face f (outward normal n with respect to A ∩ B):
-// c − δ·n for δ = δ0, δ0/2, ... verified exactly by both classifiers.
-std::optional<Point3> witness_near(const SM& sm, FI f, const Side& in_a, const Side& in_b) {
+// Issue #14 item 7: an exact witness strictly inside A ∩ B, constructed without iteration.
+// f is a face of ∂(A ∩ B) (outward normal n): its centroid c lies on no other surface face, and
+// c − εn is inside both solids for small ε > 0. Let t* be the smallest t > 0 at which the ray
+// c − t·n meets any face of A or B (exact Epeck intersections); the open segment (0, t*) crosses
+// neither surface, so c − (t*/2)·n is strictly inside both. nullopt only for a degenerate face.
+std::optional<Point3> witness_from(const SM& sm, FI f, const SM& A, const SM& B) {
   auto v = face_vertices(sm, f);
-  const Exact3 p0 = exact_of(sm.point(v[0])), p1 = exact_of(sm.point(v[1])), p2 = exact_of(sm.point(v[2]));
-  Exact3 c, n;
-  Rational ext = 0, nmax = 0;
-  for (int i = 0; i < 3; ++i) c[i] = (p0[i] + p1[i] + p2[i]) / 3;
-  const Exact3 u{p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]}, w{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
-  n = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-  for (int i = 0; i < 3; ++i) {
-    const Rational au = abs(u[i]), aw = abs(w[i]), an = abs(n[i]);
-    if (au > ext) ext = au;
-    if (aw > ext) ext = aw;
-    if (an > nmax) nmax = an;
-  }
-  if (nmax == 0) return std::nullopt;
-  Rational delta = ext / (4 * nmax);
-  for (int k = 0; k < 80; ++k, delta /= 2) {
-    const Point3 p{c[0] - delta * n[0], c[1] - delta * n[1], c[2] - delta * n[2]};
-    const P3 q = to_cgal(p);
-    if (in_a(q) == CGAL::ON_BOUNDED_SIDE && in_b(q) == CGAL::ON_BOUNDED_SIDE) return p;
-  }
-  return std::nullopt;
+  const P3 c = CGAL::centroid(sm.point(v[0]), sm.point(v[1]), sm.point(v[2]));
+  const K::Vector_3 n = normal_of(sm, f);
+  if (n == CGAL::NULL_VECTOR) return std::nullopt;
+  const K::Ray_3 ray(c, -n);
+  const K::FT nn = n.squared_length();
+  std::optional<K::FT> best;
+  auto consider = [&](const P3& p) {
+    const K::FT t = ((c - p) * n) / nn;  // p = c − t·n
+    if (CGAL::sign(t) > 0 && (!best || t < *best)) best = t;
+  };
+  for (const SM* m : {&A, &B})
+    for (FI g : m->faces()) {
+      if (m == &sm && g == f) continue;
+      auto w = face_vertices(*m, g);
+      const K::Triangle_3 tri(m->point(w[0]), m->point(w[1]), m->point(w[2]));
+      if (tri.is_degenerate() || !CGAL::do_intersect(ray, tri)) continue;
+      const auto x = CGAL::intersection(ray, tri);
+      if (!x) continue;
+      if (const P3* p = boost::get<P3>(&*x)) consider(*p);
+      else if (const K::Segment_3* s = boost::get<K::Segment_3>(&*x)) consider(s->source()), consider(s->target());
+    }
+  if (!best) return std::nullopt;
+  const P3 q = c - (*best / 2) * n;
+  return Point3{CGAL::exact(q.x()), CGAL::exact(q.y()), CGAL::exact(q.z())};
 }
 
 Rational signed_volume(const SM& sm) {
@@ -177,33 +184,23 @@ bool surfaces_intersect(const Mesh& a, const Mesh& b) {
   return PMP::do_intersect(A, B);
 }
 
-SolidIntersection intersect_solids(const Mesh& a, const Mesh& b) {
+SolidIntersection intersect_solids(const Mesh& a, const Mesh& b, bool want_witness) {
   SolidIntersection r;
   SM A = to_sm(a), B = to_sm(b);
-  if (!PMP::do_intersect(A, B)) {
-    // Disjoint surfaces: either nested (one solid strictly inside the other) or separate.
-    Side in_a(A), in_b(B);
-    const SM* inner = nullptr;
-    if (!A.is_empty() && in_b(A.point(*A.vertices().begin())) == CGAL::ON_BOUNDED_SIDE) inner = &A;
-    else if (!B.is_empty() && in_a(B.point(*B.vertices().begin())) == CGAL::ON_BOUNDED_SIDE) inner = &B;
-    if (inner) {
-      r.volume = signed_volume(*inner);
-      for (FI f : inner->faces()) {
-        r.witness = witness_near(*inner, f, in_a, in_b);
-        if (r.witness) break;
-      }
-    }
-    return r;
-  }
-  r.surfaces_meet = true;
   auto ecm_a = A.add_property_map<EI, bool>("e:constrained", false).first;
   auto ecm_b = B.add_property_map<EI, bool>("e:constrained", false).first;
-  try {
-    PMP::corefine(A, B, CGAL::parameters::edge_is_constrained_map(ecm_a),
-                  CGAL::parameters::edge_is_constrained_map(ecm_b));
-  } catch (const std::exception& e) {
-    throw Error(ErrorCode::internal, std::string("corefinement failed: ") + e.what());
+  r.surfaces_meet = PMP::do_intersect(A, B);
+  if (r.surfaces_meet) {
+    try {
+      PMP::corefine(A, B, CGAL::parameters::edge_is_constrained_map(ecm_a),
+                    CGAL::parameters::edge_is_constrained_map(ecm_b));
+    } catch (const std::exception& e) {
+      throw Error(ErrorCode::internal, std::string("corefinement failed: ") + e.what());
+    }
   }
+  // Issue #14 item 2: without corefinement no edge is constrained, so each patch is a whole
+  // shell; every shell (cavity, second component) is classified on its own, at a face centroid
+  // (a point of that shell's surface, never an unused vertex).
   Side in_a(A), in_b(B);
   std::vector<CGAL::Bbox_3> bb_b(B.number_of_faces() + B.number_of_removed_faces());
   for (FI f : B.faces()) {
@@ -224,26 +221,31 @@ SolidIntersection intersect_solids(const Mesh& a, const Mesh& b) {
     const P3 c = centroid_of(B, pb.representative[i]);
     take_b[i] = in_a(c) == CGAL::ON_BOUNDED_SIDE ? 1 : 0;  // coplanar faces are counted from A only
   }
+  // vol(A ∩ B) = Σ signed tetrahedra over the taken faces (= the faces of ∂(A ∩ B)).
   Rational v6 = 0;
   std::vector<std::pair<const SM*, FI>> boundary;  // faces of ∂(A ∩ B), for the witness
   for (FI f : A.faces()) {
     if (!take_a[pa.patch_of[f]]) continue;
     auto fv = face_vertices(A, f);
     v6 += det3(exact_of(A.point(fv[0])), exact_of(A.point(fv[1])), exact_of(A.point(fv[2])));
-    if (boundary.size() < 64) boundary.push_back({&A, f});
+    boundary.push_back({&A, f});
   }
   for (FI f : B.faces()) {
     if (!take_b[pb.patch_of[f]]) continue;
     auto fv = face_vertices(B, f);
     v6 += det3(exact_of(B.point(fv[0])), exact_of(B.point(fv[1])), exact_of(B.point(fv[2])));
-    if (boundary.size() < 128) boundary.push_back({&B, f});
+    boundary.push_back({&B, f});
   }
   r.volume = v6 / 6;
-  if (r.volume > 0) {
+  if (want_witness && sgn(r.volume) > 0) {
     for (const auto& [sm, f] : boundary) {
-      r.witness = witness_near(*sm, f, in_a, in_b);
+      r.witness = witness_from(*sm, f, A, B);  // the first non-degenerate face always gives one
       if (r.witness) break;
     }
+    if (!r.witness) throw Error(ErrorCode::internal, "positive intersection volume without a boundary face");
+    const P3 w = to_cgal(*r.witness);
+    if (in_a(w) != CGAL::ON_BOUNDED_SIDE || in_b(w) != CGAL::ON_BOUNDED_SIDE)
+      throw Error(ErrorCode::internal, "constructed witness is not strictly inside both solids");
   }
   return r;
 }

@@ -15,6 +15,11 @@ expect_output_contains '"status": "not_rigid"'
 expect_output_contains '"orthonormality_deviation": "163871/25000000000000"'
 expect_exit 3 certify3d "$S/unknown_key.json"
 expect_output_contains '"code": "unknown_key"'
+# issue #14: a reflection pose is a typed error; a stone with one component outside a mesh container
+expect_exit 3 certify3d "$S/reflection.json"
+expect_output_contains '"code": "invalid_argument"'
+expect_exit 1 certify3d "$S/two_components_container.json"
+expect_output_contains '"inside": false'
 expect_exit 2 certify3d "$S/stack.json" --format xml
 expect_exit 0 certify3d "$S/stack.json" --format text
 expect_output_contains 'stone top: valid volume=1 (1) inside drop=3/2 (vertex-face base)'

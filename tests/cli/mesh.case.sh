@@ -42,6 +42,18 @@ expect_exit 3 mesh-check "$G/bad_number.obj"
 expect_output_contains '"code": "bad_number"'
 expect_exit 2 mesh-check
 expect_exit 2 mesh-check --format yaml "$G/cube.obj"
+# binary STL / PLY (issue #14): a binary header starting with "solid", exact binary32 values
+expect_exit 0 mesh-check "$G/tetra_bin_solid.stl"
+expect_output_contains '"volume": "13421773/805306368"'
+expect_exit 0 mesh-check "$G/tetra_le_float.ply"
+expect_output_contains '"volume": "13421773/805306368"'
+expect_exit 0 mesh-check "$G/tetra_be_double.ply"
+expect_output_contains '"volume": "3602879701896397/216172782113783808"'
+expect_exit 3 mesh-check "$G/tetra_bin_truncated.stl"
+expect_output_contains '"code": "mesh_syntax"'
+expect_exit 3 mesh-check "$G/tetra_le_huge_count.ply"
+expect_output_contains 'more than the file holds'
+expect_exit 3 mesh-check "$G/tetra_le_huge_list.ply"
 # proxy-check: missed 1/4 of the cube, false volume of a protruding piece, a non-convex piece
 expect_exit 1 proxy-check "$G/proxy_cube2.obj" --pieces "$G/proxy_piece_a.obj" "$G/proxy_piece_b.obj"
 expect_output_contains '"missed_volume": "2"'
@@ -53,6 +65,16 @@ expect_exit 1 proxy-check "$G/proxy_cube2.obj" --pieces "$G/proxy_piece_l.obj"
 expect_output_contains '"convex": false'
 expect_output_contains '"hull_volume": "7"'
 expect_exit 3 proxy-check "$G/proxy_cube2.obj" --pieces "$G/open_box.obj"
+# issue #14 item 8: the stone's own hull is a definite answer (conservative, false = 64 − 190/3)
+expect_exit 0 proxy-check "$G/dented_cube.obj" --pieces "$G/cube4.obj"
+expect_output_contains '"verdict": "conservative"'
+expect_output_contains '"missed_volume": "0"'
+expect_output_contains '"false_volume": "2/3"'
+# overlapping pieces: union 21/2, missed 1/2, false 3 (hand-derived in tests/geom3d/test_proxy.cpp)
+expect_exit 1 proxy-check "$G/proxy_cube2.obj" --pieces "$G/proxy_overlap_p1.obj" "$G/proxy_overlap_p2.obj" "$G/proxy_overlap_p3.obj"
+expect_output_contains '"union_volume": "21/2"'
+expect_output_contains '"missed_volume": "1/2"'
+expect_output_contains '"false_volume": "3"'
 expect_exit 2 proxy-check "$G/proxy_cube2.obj"
 # heightmap-check: exact deficits of the sampled profile
 expect_exit 0 heightmap-check "$G/cube.obj" --pitch 1/2
@@ -72,6 +94,9 @@ expect_exit 3 heightmap-check "$G/tetra4.obj" --pitch 0
 expect_exit 3 heightmap-check "$G/open_box.obj" --pitch 1
 expect_output_contains '"code": "mesh_open"'
 expect_exit 3 heightmap-check "$G/tetra4.obj" --pitch 1 --pose '{"quaternion": [0,0,0,0]}'
+# a pose matrix with det < 0 is a reflection, not a rigid motion (issue #14): exit 3 as in scenes
+expect_exit 3 heightmap-check "$G/tetra4.obj" --pitch 1 --pose '{"matrix": [[-1,0,0],[0,1,0],[0,0,1]]}'
+expect_output_contains '"code": "invalid_argument"'
 # corpus (skipped when the data folder is absent)
 D="${PACKORACLE_DATA:-$FIX/../../../shared/data}"
 if [ -d "$D/stones3d/edge_cases" ]; then

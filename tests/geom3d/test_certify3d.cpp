@@ -25,9 +25,48 @@ Mesh shifted(const Mesh& m, const Rational& dx, const Rational& dy, const Ration
   for (Point3& v : out.vertices) v.x += dx, v.y += dy, v.z += dz;
   return out;
 }
-bool strictly_inside_both(const Point3& p, const Mesh& a, const Mesh& b) {
-  return detail3d::ExactSolid(a).side(p) > 0 && detail3d::ExactSolid(b).side(p) > 0;
+Point3 sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Point3 cross(const Point3& a, const Point3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+Rational dot(const Point3& a, const Point3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+// Test oracle independent of CGAL (issue #14): exact ray parity from p along r = (1, a, b) for a
+// few rational (a, b); a ray through an edge or vertex, or in a face's plane, is discarded and the
+// next direction tried. +1 strictly inside, 0 on the surface, −1 outside.
+int parity_side(const Mesh& m, const Point3& p) {
+  for (int k = 0; k < 16; ++k) {
+    const Point3 r{Rational(1), Rational(3 + 7 * k, 11 + k), Rational(5 + 13 * k, 17 + 3 * k)};
+    bool degenerate = false;
+    int crossings = 0;
+    for (const auto& f : m.faces) {
+      const Point3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
+      const Point3 e1 = sub(b, a), e2 = sub(c, a), n = cross(e1, e2);
+      const Rational off = dot(n, sub(p, a));
+      if (sgn(off) == 0) {  // p in the face's plane: on the face iff inside the closed triangle
+        const int s0 = sgn(dot(n, cross(sub(b, a), sub(p, a)))), s1 = sgn(dot(n, cross(sub(c, b), sub(p, b)))),
+                  s2 = sgn(dot(n, cross(sub(a, c), sub(p, c))));
+        if (s0 >= 0 && s1 >= 0 && s2 >= 0) return 0;
+      }
+      const Rational den = dot(n, r);
+      if (sgn(den) == 0) {
+        if (sgn(off) == 0) degenerate = true;
+        continue;
+      }
+      const Rational t = -off / den;  // p + t r is in the plane
+      if (sgn(t) <= 0) continue;
+      const Point3 x{p.x + t * r.x, p.y + t * r.y, p.z + t * r.z};
+      const int s0 = sgn(dot(n, cross(sub(b, a), sub(x, a)))), s1 = sgn(dot(n, cross(sub(c, b), sub(x, b)))),
+                s2 = sgn(dot(n, cross(sub(a, c), sub(x, c))));
+      if (s0 > 0 && s1 > 0 && s2 > 0) ++crossings;
+      else if (s0 >= 0 && s1 >= 0 && s2 >= 0) degenerate = true;  // through an edge or vertex
+    }
+    if (!degenerate) return crossings % 2 ? 1 : -1;
+  }
+  FAIL("parity_side: every ray direction was degenerate");
+  return 0;
 }
+bool strictly_inside_both(const Point3& p, const Mesh& a, const Mesh& b) {
+  return parity_side(a, p) > 0 && parity_side(b, p) > 0;
+}
+Mesh geom(const std::string& name) { return read_mesh(fixture("geom3d/" + name)); }
 }  // namespace
 
 TEST_CASE("certify3d: two unit cubes face to face are touching, not overlapping", "[certify3d]") {
@@ -92,7 +131,7 @@ TEST_CASE("certify3d: cube against itself rotated by atan(3/4) about its axis �
   const Mesh cube = read_mesh(fixture("scene3d/cube.off"));
   Pose p;
   p.kind = Pose::Kind::quaternion;
-  p.rotation = quaternion_matrix({Q("3"), Q("0"), Q("0"), Q("1")});
+  p.rotation = quaternion_to_matrix(Q("3"), Q("0"), Q("0"), Q("1"));
   const Rational h = Q("1/2");
   p.translation = {h - (p.rotation[0][0] * h + p.rotation[0][1] * h), h - (p.rotation[1][0] * h + p.rotation[1][1] * h), 0};
   assess_rigidity(p);
@@ -121,6 +160,75 @@ TEST_CASE("certify3d: a cube nested in a bigger solid overlaps by its own volume
   CHECK(p.intersection_volume == 1);
   REQUIRE(p.witness);
   CHECK(strictly_inside_both(*p.witness, cube, big));
+}
+
+// ---- issue #14 item 2: solids whose surfaces do not meet, several shells ----------------------
+TEST_CASE("certify3d: shells decided one by one when the surfaces do not meet", "[certify3d][multishell]") {
+  // [0,4]^3 − cavity [1,3]^3 + island [3/2,5/2]^3 (volume 57); the probe [5/4,11/4]^3 sits in the
+  // cavity around the island: probe ∩ solid = the island, volume 1 (hand-derived).
+  const Mesh hollow = geom("cavity_island.obj"), probe = geom("probe_in_cavity.obj");
+  REQUIRE(check_mesh(hollow).valid);
+  CHECK(to_string(mesh_volume(hollow)) == "57");
+  for (const auto& [a, b] : {std::make_pair(&hollow, &probe), std::make_pair(&probe, &hollow)}) {
+    const PairResult p = classify_pair(*a, *b);
+    CHECK(p.relation == PairRelation::overlap);
+    CHECK(to_string(p.intersection_volume) == "1");
+    REQUIRE(p.witness);
+    CHECK(strictly_inside_both(*p.witness, hollow, probe));
+  }
+  // the island alone (a unit cube in the cavity) is separate from the hollow cube [0,4]^3 − [1,3]^3
+  Mesh shell2 = hollow;
+  shell2.faces.resize(24);
+  const Mesh island = shifted(read_mesh(fixture("scene3d/cube.off")), Q("3/2"), Q("3/2"), Q("3/2"));
+  const PairResult s = classify_pair(shell2, island);
+  CHECK(s.relation == PairRelation::separate);
+  CHECK(s.intersection_volume == 0);
+  CHECK(classify_pair(island, shell2).relation == PairRelation::separate);
+  // two components: the probe contains only the second cube of two_cubes_apart.obj → volume 1
+  const Mesh two = geom("two_cubes_apart.obj"), probe2 = geom("probe_second_cube.obj");
+  CHECK(to_string(classify_pair(two, probe2).intersection_volume) == "1");
+  CHECK(to_string(classify_pair(probe2, two).intersection_volume) == "1");
+  // the first vertex of this cube is unused and lies inside the probe: still separate
+  const Mesh lone = geom("cube_unused_first.obj"), far = geom("probe_far.obj");
+  CHECK(classify_pair(lone, far).relation == PairRelation::separate);
+  CHECK(classify_pair(far, lone).relation == PairRelation::separate);
+}
+
+TEST_CASE("certify3d: a two-component stone with one component outside a mesh container is outside",
+          "[certify3d][multishell]") {
+  // container [-1,3]^3; stone = unit cubes at x ∈ [3/2,5/2] (inside) and [7/2,9/2] (outside)
+  const Certify3dReport r = run("two_components_container.json");
+  REQUIRE(r.stones.size() == 1);
+  CHECK(r.stones[0].mesh_valid);
+  CHECK(to_string(r.stones[0].volume) == "2");
+  CHECK_FALSE(r.stones[0].inside);
+  CHECK_FALSE(r.feasible);
+}
+
+// ---- issue #14 item 7: witness of a tiny overlap between finely gridded faces -------------------
+TEST_CASE("certify3d: an overlap of 1e-30 between 8x8-gridded cubes has an exact witness", "[certify3d][witness]") {
+  const Mesh a = geom("cube_grid8.obj");
+  REQUIRE(check_mesh(a).valid);
+  const Rational eps = Q("1e-30");
+  const Mesh b = shifted(a, 1 - eps, Q("1/3"), Q("-1/5"));
+  const PairResult p = classify_pair(a, b);
+  CHECK(p.relation == PairRelation::overlap);
+  CHECK(p.intersection_volume == eps * Q("2/3") * Q("4/5"));  // [1−ε,1] × [1/3,1] × [0,4/5]
+  REQUIRE(p.witness);
+  CHECK(p.witness->x > 1 - eps);  // plain comparisons: strictly inside the box of A ∩ B
+  CHECK(p.witness->x < 1);
+  CHECK(p.witness->y > Q("1/3"));
+  CHECK(p.witness->y < 1);
+  CHECK(p.witness->z > 0);
+  CHECK(p.witness->z < Q("4/5"));
+  // the same sliver nested: a thin slab strictly inside a gridded cube (surfaces do not meet)
+  Mesh slab = read_mesh(fixture("scene3d/cube.off"));
+  for (Point3& v : slab.vertices) v = {Q("1/4") + v.x * eps, Q("1/4") + v.y / 2, Q("1/4") + v.z / 2};
+  const PairResult n = classify_pair(slab, a);
+  CHECK(n.intersection_volume == eps / 4);
+  REQUIRE(n.witness);
+  CHECK(n.witness->x > Q("1/4"));
+  CHECK(n.witness->x < Q("1/4") + eps);
 }
 
 TEST_CASE("certify3d: edge-edge first contact of two tetrahedra", "[certify3d]") {
@@ -296,6 +404,33 @@ TEST_CASE("certify3d corpus: ETH scene with a known overlap, separations and a s
   CHECK(dump(to_json(r, s)) == dump(to_json(certify3d(s, {1}), s)));
 }
 
+// ---- issue #14 item 3: vertices referenced by no face are not part of the solid -------------------
+TEST_CASE("certify3d corpus: stone_066's unused vertices do not stop a drop onto a thin post", "[corpus][certify3d]") {
+  const std::string f = data_root() + "/stones3d/edge_cases/epfl_ex19_stone_066_unused_vertices.obj";
+  if (!std::filesystem::exists(f)) {
+    WARN("skipped: " << f << " not found (set PACKORACLE_DATA)");
+    return;
+  }
+  const Mesh stone = read_mesh(f);
+  REQUIRE(check_mesh(stone).valid);
+  // Unused vertex 76 (56.1363, 27.2185, 20.7766) lies 0.0589 below the stone's bottom surface
+  // (≈ 20.8355 over that xy, float estimate). A 2/1000-wide post under it, its top 1/100 below it:
+  // the stone falls ≈ 0.069 before it touches the post (the old code stopped at the unused vertex: 1/100).
+  const Point3 u = stone.vertices[76];
+  REQUIRE(to_string(u.z) == "103883/5000");
+  const Rational d = Q("1/1000"), top = u.z - Q("1/100");
+  Mesh post = read_mesh(fixture("scene3d/cube.off"));
+  for (Point3& v : post.vertices) v = {u.x - d + 2 * d * v.x, u.y - d + 2 * d * v.y, 17 + (top - 17) * v.z};
+  const auto h = drop_against(stone, post);
+  REQUIRE(h);
+  CHECK(h->t > Q("0.06"));
+  CHECK(h->t < Q("0.08"));
+  // independent check by the corefinement classifier: touching at t, overlap just after, apart before
+  CHECK(classify_pair(shifted(stone, 0, 0, -h->t), post).relation == PairRelation::touching);
+  CHECK(classify_pair(shifted(stone, 0, 0, -h->t - Q("1/1000000")), post).relation == PairRelation::overlap);
+  CHECK(classify_pair(shifted(stone, 0, 0, -h->t + Q("1/1000000")), post).relation == PairRelation::separate);
+}
+
 // ---- properties (fixed seed via RC_PARAMS) -------------------------------------------------------
 #include <rapidcheck/catch.h>
 
@@ -337,7 +472,7 @@ TEST_CASE("certify3d properties: corefinement volume of shifted cubes, exact dro
     RC_PRE(q[0] != 0 || q[1] != 0 || q[2] != 0 || q[3] != 0);
     Pose p;
     p.kind = Pose::Kind::quaternion;
-    p.rotation = quaternion_matrix(q);
+    p.rotation = quaternion_to_matrix(q[0], q[1], q[2], q[3]);
     p.translation = {0, 0, 0};
     assess_rigidity(p);
     RC_ASSERT(p.rigid);

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
+#include <optional>
+
 #include "packoracle/heightmap_check.hpp"
 #include "packoracle/mesh_check.hpp"
 #include "tests/test_support.hpp"
@@ -76,22 +78,95 @@ TEST_CASE("heightmap: the same tetrahedron upside down has bottom deficits", "[h
   CHECK(heightmap_svg(r).find("<svg") == 0);
 }
 
-TEST_CASE("property: sampled values never lie outside the exact profile", "[property][heightmap]") {
+// Independent oracle (issue #14): for a CONVEX solid P, the z-extremes of P ∩ (closed cell × R)
+// are attained at vertices of that polytope, i.e. at points where 3 of the planes {P's face planes,
+// the 4 cell walls} meet and every constraint holds. Enumerated by Cramer's rule; no clipping.
+namespace {
+struct Plane {
+  Rational a, b, c, d;  // a x + b y + c z <= d
+};
+std::optional<std::pair<Rational, Rational>> column_range_brute(const std::vector<Plane>& solid, const Rational& x0,
+                                                                const Rational& x1, const Rational& y0,
+                                                                const Rational& y1) {
+  std::vector<Plane> all = solid;
+  all.push_back({-1, 0, 0, -x0});
+  all.push_back({1, 0, 0, x1});
+  all.push_back({0, -1, 0, -y0});
+  all.push_back({0, 1, 0, y1});
+  std::optional<std::pair<Rational, Rational>> out;
+  const std::size_t n = all.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const Plane &p = all[i], &q = all[j], &r = all[k];
+        auto det = [](const Rational& a1, const Rational& b1, const Rational& c1, const Rational& a2, const Rational& b2,
+                      const Rational& c2, const Rational& a3, const Rational& b3, const Rational& c3) {
+          return Rational(a1 * (b2 * c3 - b3 * c2) - b1 * (a2 * c3 - a3 * c2) + c1 * (a2 * b3 - a3 * b2));
+        };
+        const Rational D = det(p.a, p.b, p.c, q.a, q.b, q.c, r.a, r.b, r.c);
+        if (sgn(D) == 0) continue;
+        const Rational x = det(p.d, p.b, p.c, q.d, q.b, q.c, r.d, r.b, r.c) / D;
+        const Rational y = det(p.a, p.d, p.c, q.a, q.d, q.c, r.a, r.d, r.c) / D;
+        const Rational z = det(p.a, p.b, p.d, q.a, q.b, q.d, r.a, r.b, r.d) / D;
+        bool feasible = true;
+        for (const Plane& h : all) feasible = feasible && h.a * x + h.b * y + h.c * z <= h.d;
+        if (!feasible) continue;
+        if (!out) out = std::make_pair(z, z);
+        out->first = std::min(out->first, z), out->second = std::max(out->second, z);
+      }
+  return out;
+}
+std::vector<Plane> planes_of(const Mesh& m) {  // outward faces of a convex mesh
+  std::vector<Plane> out;
+  for (const auto& f : m.faces) {
+    const Point3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
+    const Rational ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z, wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
+    const Rational nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+    out.push_back({nx, ny, nz, nx * a.x + ny * a.y + nz * a.z});
+  }
+  return out;
+}
+long floor_div(const Rational& x) {  // ⌊x⌋ for the small values used here
+  mpz_class f;
+  mpz_fdiv_q(f.get_mpz_t(), x.get_num_mpz_t(), x.get_den_mpz_t());
+  return f.get_si();
+}
+}  // namespace
+
+TEST_CASE("property: exact column profile equals a brute-force vertex enumeration (rotated tetrahedra)",
+          "[property][heightmap]") {
   const Mesh tetra = read_mesh(fixture("geom3d/tetra4.obj"));
-  rc::prop("B <= B_s <= T_s <= T", [&tetra] {
+  rc::prop("B, T and the set of cells met agree with the brute force", [&tetra] {
     const int w = *rc::gen::inRange(-5, 6), x = *rc::gen::inRange(-5, 6), y = *rc::gen::inRange(-5, 6),
               z = *rc::gen::inRange(-5, 6);
     RC_PRE(w != 0 || x != 0 || y != 0 || z != 0);
     const Rational h = Rational(*rc::gen::inRange(1, 9)) / 4;
-    const Mesh m = transformed(tetra, quaternion_to_matrix(w, x, y, z), {Rational(1) / 3, 0, 0});
+    const Rational tx = Rational(*rc::gen::inRange(-7, 8)) / 3;
+    const Mesh m = transformed(tetra, quaternion_to_matrix(w, x, y, z), {tx, Rational(1) / 7, 0});
     const HeightmapReport r = heightmap_check(m, h);
-    for (const auto& c : r.cells) {
-      RC_ASSERT(c.bottom <= c.top);
-      if (c.sampled_bottom) {
-        RC_ASSERT(c.bottom <= *c.sampled_bottom);
-        RC_ASSERT(*c.sampled_bottom <= *c.sampled_top);
-        RC_ASSERT(*c.sampled_top <= c.top);
+    const std::vector<Plane> P = planes_of(m);
+    Rational xmin = m.vertices[0].x, xmax = xmin, ymin = m.vertices[0].y, ymax = ymin;
+    for (const Point3& v : m.vertices)
+      xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x), ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+    // the grid covers [⌊min/h⌋, ⌈max/h⌉) per axis (docs/geom3d.md): cells beyond it are not listed
+    const long i0 = floor_div(xmin / h), i1 = std::max(i0, -floor_div(-xmax / h) - 1);
+    const long j0 = floor_div(ymin / h), j1 = std::max(j0, -floor_div(-ymax / h) - 1);
+    RC_ASSERT(r.i_min == i0);
+    RC_ASSERT(r.i_max == i1);
+    std::size_t met = 0;
+    for (long j = j0; j <= j1; ++j)
+      for (long i = i0; i <= i1; ++i) {
+        const auto brute = column_range_brute(P, i * h, (i + 1) * h, j * h, (j + 1) * h);
+        const HeightCell* c = cell(r, i, j);
+        if (!brute) {
+          RC_ASSERT(c == nullptr);
+          continue;
+        }
+        ++met;
+        RC_ASSERT(c != nullptr);
+        RC_ASSERT(c->bottom == brute->first);
+        RC_ASSERT(c->top == brute->second);
       }
-    }
+    RC_ASSERT(met == r.cells.size());
   });
 }

@@ -234,3 +234,61 @@ TEST_CASE("property: rotated and translated cubes keep volume 1 and move their c
     RC_ASSERT(check_mesh(m, o).valid);
   });
 }
+
+// ---- binary STL / PLY (issue #14) ------------------------------------------------------------
+namespace {
+// 0.1 rounded to binary32 / binary64, exact values (hand: 0.1·2^27 = 13421772.8 → 13421773;
+// 0.1·2^55 = 3602879701896396.8 → 3602879701896397)
+const char* kTenthF = "13421773/134217728";
+const char* kTenthD = "3602879701896397/36028797018963968";
+void check_tetra(const Mesh& m, const char* x) {
+  REQUIRE(m.vertices.size() == 4);
+  REQUIRE(m.faces.size() == 4);
+  Rational xmax = 0;  // STL numbers its vertices in order of first use
+  for (const Point3& v : m.vertices) xmax = std::max(xmax, v.x);
+  CHECK(q(xmax) == x);
+  CHECK(mesh_volume(m) == Q(x) / 6);  // tetrahedron (0,0,0),(x,0,0),(0,1,0),(0,0,1)
+  CHECK(check_mesh(m).valid);
+}
+ErrorCode read_error(const std::string& name) {
+  try {
+    fx(name);
+  } catch (const Error& e) {
+    return e.code();
+  }
+  FAIL("no error reading " << name);
+  return ErrorCode::internal;
+}
+}  // namespace
+
+TEST_CASE("binary STL whose header starts with 'solid' is read as binary, floats exactly", "[mesh][binary]") {
+  check_tetra(fx("tetra_bin_solid.stl"), kTenthF);
+}
+
+TEST_CASE("binary PLY: little-endian float, big-endian double, uint list counts, extra properties", "[mesh][binary]") {
+  check_tetra(fx("tetra_le_float.ply"), kTenthF);
+  check_tetra(fx("tetra_be_double.ply"), kTenthD);
+  // --numbers binary32 applies to binary values too: the double 0.1 becomes the float 0.1
+  check_tetra(read_mesh(fixture("geom3d/tetra_be_double.ply"), NumberModel::binary32), kTenthF);
+}
+
+TEST_CASE("malformed binary meshes give a typed error, never a crash or a huge allocation", "[mesh][binary]") {
+  CHECK(read_error("tetra_bin_truncated.stl") == ErrorCode::mesh_syntax);
+  CHECK(read_error("tetra_le_truncated.ply") == ErrorCode::mesh_syntax);
+  CHECK(read_error("tetra_le_huge_count.ply") == ErrorCode::mesh_syntax);
+  CHECK(read_error("tetra_le_huge_list.ply") == ErrorCode::mesh_syntax);
+  // every proper prefix of a binary file is rejected with a typed error
+  for (const char* name : {"tetra_le_float.ply", "tetra_be_double.ply", "tetra_bin_solid.stl"}) {
+    const std::string path = fixture(std::string("geom3d/") + name);
+    const std::string text = read_text_file(path);
+    const std::string format = mesh_format_of(path);
+    for (std::size_t n = 0; n < text.size(); ++n) {
+      try {
+        read_mesh_text(text.substr(0, n), format, name);
+        FAIL(name << " prefix of " << n << " bytes was accepted");
+      } catch (const Error& e) {
+        CHECK(exit_code_for(e.code()) == ExitCode::invalid_input);
+      }
+    }
+  }
+}

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <rapidcheck/catch.h>
 
@@ -46,6 +47,51 @@ TEST_CASE("proxy: a piece sticking out by a known volume gives that false volume
   CHECK(q(r.union_volume) == "10");
   const OrderedJson j = to_json(r);
   CHECK(j["false_volume"] == "2");
+}
+
+// Issue #14: pieces that overlap each other and the outside, so a union that ignored overlaps
+// (Σ piece volumes = 13) or a difference that ignored the mesh would give other numbers.
+// M = [0,2]^3; P1 = [0,2]^2×[0,3/2] (6), P2 = [0,2]×[0,1]×[1/2,2] (3), P3 = [1,3]×[1,2]×[1,3] (4).
+// Hand: P1∩P2 = [0,2]×[0,1]×[1/2,3/2] (2), P1∩P3 = [1,2]^2×[1,3/2] (1/2), P2∩P3 = a face (0):
+// vol ∪ = 6+3+4−2−1/2 = 21/2. Uncovered part of M: [0,2]×[1,2]×[3/2,2] minus P3's [1,2]×[1,2]×[3/2,2]
+// = 1/2 (missed). P3 outside M: 4 − vol([1,2]^2×[1,2]) = 3 (false); check 8 − 1/2 + 3 = 21/2.
+TEST_CASE("proxy: overlapping pieces, hand-derived union, missed and false volumes", "[proxy]") {
+  const ProxyReport r = proxy_check(
+      fx("proxy_cube2.obj"), {fx("proxy_overlap_p1.obj"), fx("proxy_overlap_p2.obj"), fx("proxy_overlap_p3.obj")});
+  CHECK(q(r.union_volume) == "21/2");
+  CHECK(q(r.missed_volume) == "1/2");
+  CHECK(q(r.false_volume) == "3");
+  CHECK(r.all_convex);
+}
+
+// Issue #14 item 8: the stone's own convex hull as proxy. dented_cube.obj = [0,4]^3 minus two
+// pyramids (base 1×1, depth 1: 1/3 each) meeting at the top vertex (2,2,4); hull = [0,4]^3.
+// hull \ stone is two pyramids pinched at a point (no manifold Boolean result), but the answer
+// is definite: missed 0, false = 64 − 190/3 = 2/3.
+TEST_CASE("proxy: a stone's own convex hull is conservative with false volume hull − stone", "[proxy]") {
+  const Mesh stone = fx("dented_cube.obj");
+  REQUIRE(check_mesh(stone).valid);
+  CHECK(q(mesh_volume(stone)) == "190/3");
+  const Mesh hull = convex_hull(stone);
+  CHECK(q(mesh_volume(hull)) == "64");
+  const ProxyReport r = proxy_check(stone, {hull});
+  CHECK(q(r.missed_volume) == "0");
+  CHECK(q(r.false_volume) == "2/3");
+  CHECK(r.all_convex);
+}
+
+TEST_CASE("proxy corpus: an ETH stone's own hull, false volume = vol(hull) − vol(stone)", "[proxy][corpus]") {
+  const std::string f = packoracle::test::data_root() + "/eth1100_subset/0068.obj";
+  if (!std::ifstream(f)) {
+    WARN("skipped: " << f << " not found (set PACKORACLE_DATA)");
+    return;
+  }
+  const Mesh stone = read_mesh(f);
+  const Mesh hull = convex_hull(stone);
+  const ProxyReport r = proxy_check(stone, {hull});
+  CHECK(q(r.missed_volume) == "0");  // stone ⊆ hull
+  CHECK(r.false_volume == mesh_volume(hull) - mesh_volume(stone));
+  CHECK(sgn(r.false_volume) > 0);
 }
 
 TEST_CASE("proxy: a non-convex piece is detected exactly (hull volume 7 vs 6)", "[proxy]") {
@@ -115,5 +161,13 @@ TEST_CASE("property: inclusion-exclusion for random boxes, exact", "[property][p
       throw;
     }
     RC_ASSERT(u + i == mesh_volume(a) + mesh_volume(b));
+    // independent oracle for boxes: vol(A ∩ B) = Π max(0, min(hi) − max(lo)) (vertex 0 = lo, 7 = hi)
+    const Point3 &alo = a.vertices[0], &ahi = a.vertices[7], &blo = b.vertices[0], &bhi = b.vertices[7];
+    auto overlap = [](const Rational& l0, const Rational& h0, const Rational& l1, const Rational& h1) {
+      const Rational w = std::min(h0, h1) - std::max(l0, l1);
+      return sgn(w) > 0 ? w : Rational(0);
+    };
+    RC_ASSERT(i == overlap(alo.x, ahi.x, blo.x, bhi.x) * overlap(alo.y, ahi.y, blo.y, bhi.y) *
+                       overlap(alo.z, ahi.z, blo.z, bhi.z));
   });
 }

@@ -25,7 +25,7 @@ ErrorCode code_of(const std::string& text) {
 }  // namespace
 
 TEST_CASE("scene: quaternion gives the exact rotation M(q)/|q|^2", "[scene3d]") {
-  const Matrix3 r = quaternion_matrix({Q("1"), Q("1"), Q("1"), Q("0")});  // |q|² = 3, not a square
+  const Matrix3 r = quaternion_to_matrix(Q("1"), Q("1"), Q("1"), Q("0"));  // |q|² = 3, not a square
   const char* want[3][3] = {{"1/3", "2/3", "2/3"}, {"2/3", "1/3", "-2/3"}, {"-2/3", "2/3", "-1/3"}};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) CHECK(to_string(r[i][j]) == want[i][j]);
@@ -39,10 +39,10 @@ TEST_CASE("scene: quaternion gives the exact rotation M(q)/|q|^2", "[scene3d]") 
   CHECK(p.det_minus_one == 0);
   // A non-unit rational quaternion with |q|² = 15 is normalised exactly too.
   Pose p2;
-  p2.rotation = quaternion_matrix({Q("3"), Q("1"), Q("2"), Q("1")});
+  p2.rotation = quaternion_to_matrix(Q("3"), Q("1"), Q("2"), Q("1"));
   assess_rigidity(p2);
   CHECK(p2.rigid);
-  CHECK_THROWS_AS(quaternion_matrix({Q("0"), Q("0"), Q("0"), Q("0")}), Error);
+  CHECK_THROWS_AS(quaternion_to_matrix(Q("0"), Q("0"), Q("0"), Q("0")), Error);
 }
 
 TEST_CASE("scene: reads box container, stones, poses; loads each mesh file once", "[scene3d]") {

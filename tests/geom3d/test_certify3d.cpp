@@ -184,10 +184,16 @@ TEST_CASE("certify3d: shells decided one by one when the surfaces do not meet", 
   CHECK(s.relation == PairRelation::separate);
   CHECK(s.intersection_volume == 0);
   CHECK(classify_pair(island, shell2).relation == PairRelation::separate);
+}
+
+TEST_CASE("certify3d: a probe around one of two components overlaps by that component", "[certify3d][multishell]") {
   // two components: the probe contains only the second cube of two_cubes_apart.obj → volume 1
   const Mesh two = geom("two_cubes_apart.obj"), probe2 = geom("probe_second_cube.obj");
   CHECK(to_string(classify_pair(two, probe2).intersection_volume) == "1");
   CHECK(to_string(classify_pair(probe2, two).intersection_volume) == "1");
+}
+
+TEST_CASE("certify3d: an unused first vertex inside the other solid does not make an overlap", "[certify3d][multishell]") {
   // the first vertex of this cube is unused and lies inside the probe: still separate
   const Mesh lone = geom("cube_unused_first.obj"), far = geom("probe_far.obj");
   CHECK(classify_pair(lone, far).relation == PairRelation::separate);

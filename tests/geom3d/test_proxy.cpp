@@ -65,9 +65,9 @@ TEST_CASE("proxy: overlapping pieces, hand-derived union, missed and false volum
 }
 
 // Issue #14 item 8: the stone's own convex hull as proxy. dented_cube.obj = [0,4]^3 minus two
-// pyramids (base 1×1, depth 1: 1/3 each) meeting at the top vertex (2,2,4); hull = [0,4]^3.
-// hull \ stone is two pyramids pinched at a point (no manifold Boolean result), but the answer
-// is definite: missed 0, false = 64 − 190/3 = 2/3.
+// pyramids (base 1×1, depth 1: 1/3 each) sharing the top edge x = 2, y ∈ [1,2]; hull = [0,4]^3.
+// hull \ stone is two pyramids sharing an edge (no manifold Boolean result: the old code gave
+// resource_limit, seen failing), but the answer is definite: missed 0, false = 64 − 190/3 = 2/3.
 TEST_CASE("proxy: a stone's own convex hull is conservative with false volume hull − stone", "[proxy]") {
   const Mesh stone = fx("dented_cube.obj");
   REQUIRE(check_mesh(stone).valid);

@@ -472,17 +472,31 @@ TEST_CASE("certify3d properties: corefinement volume of shifted cubes, exact dro
     RC_ASSERT(h->t == gap);
     RC_ASSERT(h->event == DropEvent::vertex_face);
   });
-  rc::prop("a rational quaternion rotation keeps the cube's exact volume and is rigid", [&] {
+  rc::prop("a rational quaternion pose moves the cube rigidly (checked by Rodrigues and distances)", [&] {
     std::array<Rational, 4> q;
     for (auto& c : q) c = *rc::gen::inRange(-9, 10);
     RC_PRE(q[0] != 0 || q[1] != 0 || q[2] != 0 || q[3] != 0);
     Pose p;
     p.kind = Pose::Kind::quaternion;
     p.rotation = quaternion_to_matrix(q[0], q[1], q[2], q[3]);
-    p.translation = {0, 0, 0};
-    assess_rigidity(p);
-    RC_ASSERT(p.rigid);
-    RC_ASSERT(mesh_volume(posed(cube, p)) == 1);
+    p.translation = {R(*rc::gen::inRange(-50, 50), 7), 0, R(1, 3)};
+    // independent formula: R = I + (2w[v]× + 2[v]×²)/|q|² (Rodrigues form of the quaternion rotation)
+    const Rational n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    const Rational &w = q[0], &x = q[1], &y = q[2], &z = q[3];
+    const Rational K[3][3] = {{0, -z, y}, {z, 0, -x}, {-y, x, 0}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        Rational k2 = 0;
+        for (int k = 0; k < 3; ++k) k2 += K[i][k] * K[k][j];
+        RC_ASSERT(p.rotation[i][j] == Rational(i == j ? 1 : 0) + (2 * w * K[i][j] + 2 * k2) / n);
+      }
+    // rigid: every pairwise squared distance of the cube's vertices is kept; volume stays 1
+    const Mesh m = posed(cube, p);
+    auto d2 = [](const Point3& a, const Point3& b) { return dot(sub(a, b), sub(a, b)); };
+    for (std::size_t i = 0; i < m.vertices.size(); ++i)
+      for (std::size_t j = i + 1; j < m.vertices.size(); ++j)
+        RC_ASSERT(d2(m.vertices[i], m.vertices[j]) == d2(cube.vertices[i], cube.vertices[j]));
+    RC_ASSERT(mesh_volume(m) == 1);
   });
 }
 

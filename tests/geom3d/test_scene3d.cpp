@@ -116,3 +116,39 @@ TEST_CASE("scene: --numbers binary32 reinterprets pose numbers", "[scene3d]") {
   CHECK(to_string(scene_from(doc).stones[0].pose.translation.x) == "1/10");
   CHECK(to_string(scene_from(doc, NumberModel::binary32).stones[0].pose.translation.x) == "13421773/134217728");
 }
+
+// Issue #14: one pose reader for scenes and heightmap-check --pose; det R ≤ 0 is rejected.
+TEST_CASE("pose: one reader; a reflection or collapse is invalid_argument, a quaternion is exact", "[scene3d]") {
+  auto pose_of = [](const char* text) { return read_pose(parse_json_exact(text, "pose"), NumberModel::decimal, "pose"); };
+  auto pose_error = [&](const char* text) {
+    try {
+      pose_of(text);
+    } catch (const Error& e) {
+      return e.code();
+    }
+    return ErrorCode::internal;
+  };
+  CHECK(pose_error(R"({"matrix": [[-1,0,0],[0,1,0],[0,0,1]]})") == ErrorCode::invalid_argument);  // det −1
+  CHECK(pose_error(R"({"matrix": [[0,1,0],[1,0,0],[0,0,1]]})") == ErrorCode::invalid_argument);   // swap: det −1
+  CHECK(pose_error(R"({"matrix": [[1,0,0],[0,1,0],[0,0,0]]})") == ErrorCode::invalid_argument);   // det 0
+  CHECK(pose_error(R"({"quaternion": [0,0,0,0]})") == ErrorCode::invalid_argument);
+  CHECK(pose_error(R"({"matrix": [[1,0,0],[0,1,0],[0,0,1]], "scale": 2})") == ErrorCode::unknown_key);
+  // a float-printed rotation (det > 0) is accepted and flagged, never repaired
+  const Pose f = pose_of(R"({"matrix": [[1,0,0],[0,1,0],[0,0,1.01]]})");
+  CHECK_FALSE(f.rigid);
+  CHECK(to_string(f.det_minus_one) == "1/100");
+  // q = [1,1,1,0]: hand-computed R = [[1,2,2],[2,1,−2],[−2,2,−1]]/3, translation exact
+  const Pose p = pose_of(R"({"quaternion": [1,1,1,0], "translation": [0.1, 0, "1/3"]})");
+  CHECK(p.rigid);
+  CHECK(to_string(p.rotation[1][2]) == "-2/3");
+  CHECK(to_string(p.rotation[2][0]) == "-2/3");
+  CHECK(to_string(p.translation.x) == "1/10");
+  // the scene reader rejects the reflection the same way, naming the stone
+  try {
+    read_scene(fixture("scene3d/reflection.json"));
+    FAIL("reflection accepted");
+  } catch (const Error& e) {
+    CHECK(e.code() == ErrorCode::invalid_argument);
+    CHECK(e.item() == std::optional<long>(0));
+  }
+}

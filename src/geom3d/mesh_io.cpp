@@ -446,6 +446,9 @@ Mesh read_ply(const std::string& text, Reader& rd) {
           scalars[xi] = rd.number(words[xi]), scalars[yi] = rd.number(words[yi]), scalars[zi] = rd.number(words[zi]);
         }
       }
+      if (is_vertex && fmt != Fmt::ascii)  // integer-typed coordinates get the number model too
+        for (int c : {xi, yi, zi})
+          if (!ply_is_float(e.props[c].type)) scalars[c] = apply_number_model(scalars[c], rd.model);
       if (is_vertex) m.vertices.push_back({scalars[xi], scalars[yi], scalars[zi]});
       if (is_face) {
         if (fmt != Fmt::ascii) rd.byte = static_cast<long>(bytes.pos);

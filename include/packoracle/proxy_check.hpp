@@ -1,7 +1,7 @@
 // packoracle/proxy_check.hpp — exact check of a convex-decomposition collision proxy (issue #4).
-// Number model: exact rationals. The union of the pieces is a CGAL corefinement Boolean on
-// Surface_mesh<Epeck> (src/geom3d/proxy_cgal.cpp); vol(mesh ∩ union) is the exact corefinement
-// patch sum of certify3d (no manifold result needed); all volumes are exact signed-tetrahedra sums.
+// Number model: exact rationals. vol(∪ pieces) and vol(mesh ∪ pieces) are exact corefinement patch
+// sums over Surface_mesh<Epeck> (src/pack3d/solid_ops_cgal.cpp; no Boolean result mesh, so no
+// manifold is needed); all volumes are exact signed-tetrahedra sums.
 #pragma once
 #include <string>
 #include <vector>
@@ -27,11 +27,12 @@ struct ProxyReport {
 };
 
 // Every input must be a valid closed solid (require_valid_solid; item = -1 for the mesh, piece
-// index for a piece). Throws resource_limit if the union of several pieces is not a manifold.
+// index for a piece).
 ProxyReport proxy_check(const Mesh& mesh, const std::vector<Mesh>& pieces);
 OrderedJson to_json(const ProxyReport& r);
 
-// Exact Booleans of valid closed solids (CGAL corefinement, Epeck); result is exact.
+// Exact Booleans of valid closed solids (CGAL corefinement, Epeck); result is exact. Throws
+// resource_limit when the result is not a manifold (e.g. solids touching along an edge only).
 Mesh mesh_union(const Mesh& a, const Mesh& b);
 Mesh mesh_difference(const Mesh& a, const Mesh& b);
 Mesh mesh_intersection(const Mesh& a, const Mesh& b);

@@ -1,6 +1,6 @@
-// proxy-check (issue #4): exact Booleans of closed solids by CGAL corefinement on
-// Surface_mesh<Epeck::Point_3>, exact convex hulls (CGAL::convex_hull_3 with Epeck), and exact
-// volumes of the results by the signed-tetrahedra sum (mesh_volume). Convexity test: a valid
+// proxy-check (issue #4): exact union volumes by corefinement patch sums (detail3d::union_volume,
+// no Boolean result mesh), exact convex hulls (CGAL::convex_hull_3 with Epeck), exact
+// signed-tetrahedra volumes; mesh_union / mesh_difference / mesh_intersection for library users. Convexity test: a valid
 // solid P is convex iff vol(conv P) = vol(P) (P ⊆ conv P, both closures of their interiors).
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
@@ -93,7 +93,6 @@ ProxyReport proxy_check(const Mesh& mesh, const std::vector<Mesh>& pieces) {
   ProxyReport r;
   r.mesh_volume = mesh_volume(mesh);
   r.all_convex = true;
-  Mesh u;
   for (const Mesh& p : pieces) {
     ProxyPieceReport pr;
     pr.volume = mesh_volume(p);
@@ -101,15 +100,16 @@ ProxyReport proxy_check(const Mesh& mesh, const std::vector<Mesh>& pieces) {
     pr.convex = pr.hull_volume == pr.volume;
     r.all_convex = r.all_convex && pr.convex;
     r.pieces.push_back(pr);
-    u = mesh_union(u, p);
   }
-  r.union_volume = mesh_volume(u);
-  // Issue #14 item 8: vol(M ∩ U) by the corefinement patch sums (no manifold Boolean result is
-  // needed, so M ⊆ U touching U's surface — e.g. U = conv M — is decided), then
-  // vol(M \ U) = vol M − vol(M ∩ U) and vol(U \ M) = vol U − vol(M ∩ U).
-  const Rational common = detail3d::intersect_solids(mesh, u, false).volume;
-  r.missed_volume = r.mesh_volume - common;
-  r.false_volume = r.union_volume - common;
+  // Issue #14 item 8: union volumes by the corefinement patch sums (no Boolean result mesh, so
+  // nothing needs to be a manifold: U = conv M touching M, pieces touching along an edge):
+  // vol(M \ U) = vol(M ∪ U) − vol U and vol(U \ M) = vol(M ∪ U) − vol M.
+  r.union_volume = detail3d::union_volume(pieces);
+  std::vector<Mesh> all = pieces;
+  all.push_back(mesh);
+  const Rational with_mesh = detail3d::union_volume(all);
+  r.missed_volume = with_mesh - r.union_volume;
+  r.false_volume = with_mesh - r.mesh_volume;
   return r;
 }
 

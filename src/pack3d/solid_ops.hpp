@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "packoracle/mesh.hpp"
 
@@ -37,6 +38,13 @@ struct SolidIntersection {
 // surfaces do not meet — classified exactly at a face centroid). With want_witness, an exact
 // witness is constructed whenever the volume is positive (no search, no iteration cap).
 SolidIntersection intersect_solids(const Mesh& a, const Mesh& b, bool want_witness = true);
+
+// Exact vol(S_0 ∪ … ∪ S_k) of closed, outward, self-intersection-free meshes without building the
+// union mesh (so it need not be a manifold; issue #14 item 8): every pair whose surfaces meet is
+// corefined; a face of S_i counts (signed tetrahedron) iff its centroid is inside no other S_j, and
+// every S_j whose surface contains it has a coplanar face of the same orientation there, and i is
+// the smallest such index (face-to-face contact of opposite orientation is interior to the union).
+Rational union_volume(const std::vector<Mesh>& solids);
 
 // Second, independent exact method (for cross-checks in tests): CGAL's
 // corefine_and_compute_intersection on Epeck, then the exact signed volume of the output mesh.

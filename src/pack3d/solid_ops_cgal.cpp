@@ -250,6 +250,48 @@ SolidIntersection intersect_solids(const Mesh& a, const Mesh& b, bool want_witne
   return r;
 }
 
+Rational union_volume(const std::vector<Mesh>& solids) {
+  const std::size_t k = solids.size();
+  std::vector<SM> S;
+  S.reserve(k);
+  for (const Mesh& m : solids) S.push_back(to_sm(m));
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j) {
+      if (!PMP::do_intersect(S[i], S[j])) continue;
+      try {
+        PMP::corefine(S[i], S[j]);
+      } catch (const std::exception& e) {
+        throw Error(ErrorCode::internal, std::string("corefinement failed: ") + e.what());
+      }
+    }
+  std::vector<std::unique_ptr<Side>> side;
+  std::vector<std::vector<CGAL::Bbox_3>> bbox(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    side.push_back(std::make_unique<Side>(S[j]));
+    bbox[j].resize(S[j].number_of_faces() + S[j].number_of_removed_faces());
+    for (FI f : S[j].faces()) {
+      auto v = face_vertices(S[j], f);
+      bbox[j][f] = S[j].point(v[0]).bbox() + S[j].point(v[1]).bbox() + S[j].point(v[2]).bbox();
+    }
+  }
+  Rational v6 = 0;
+  for (std::size_t i = 0; i < k; ++i)
+    for (FI f : S[i].faces()) {
+      const P3 c = centroid_of(S[i], f);
+      bool take = true;
+      for (std::size_t j = 0; j < k && take; ++j) {
+        if (j == i) continue;
+        const auto s = (*side[j])(c);
+        if (s == CGAL::ON_BOUNDED_SIDE) take = false;
+        else if (s == CGAL::ON_BOUNDARY) take = j > i && coplanar_orientation(S[i], f, c, S[j], bbox[j]) > 0;
+      }
+      if (!take) continue;
+      auto fv = face_vertices(S[i], f);
+      v6 += det3(exact_of(S[i].point(fv[0])), exact_of(S[i].point(fv[1])), exact_of(S[i].point(fv[2])));
+    }
+  return v6 / 6;
+}
+
 std::optional<Rational> intersection_volume_boolean(const Mesh& a, const Mesh& b) {
   SM A = to_sm(a), B = to_sm(b), out;
   if (!PMP::corefine_and_compute_intersection(A, B, out)) return std::nullopt;

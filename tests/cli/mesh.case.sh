@@ -75,6 +75,9 @@ expect_exit 1 proxy-check "$G/proxy_cube2.obj" --pieces "$G/proxy_overlap_p1.obj
 expect_output_contains '"union_volume": "21/2"'
 expect_output_contains '"missed_volume": "1/2"'
 expect_output_contains '"false_volume": "3"'
+# pieces touching along an edge only: decided (union 4, missed 4), not resource_limit
+expect_exit 1 proxy-check "$G/proxy_cube2.obj" --pieces "$G/proxy_edge_p1.obj" "$G/proxy_edge_p2.obj"
+expect_output_contains '"missed_volume": "4"'
 expect_exit 2 proxy-check "$G/proxy_cube2.obj"
 # heightmap-check: exact deficits of the sampled profile
 expect_exit 0 heightmap-check "$G/cube.obj" --pitch 1/2

@@ -80,6 +80,21 @@ TEST_CASE("proxy: a stone's own convex hull is conservative with false volume hu
   CHECK(r.all_convex);
 }
 
+// Pieces [0,1]^2×[0,2] and [1,2]^2×[0,2] touch along the edge x = y = 1 only (their union is not a
+// manifold: the old code gave resource_limit). Hand: union 4, missed 8 − 4 = 4, false 0.
+TEST_CASE("proxy: pieces touching along an edge only are decided", "[proxy]") {
+  const ProxyReport r = proxy_check(fx("proxy_cube2.obj"), {fx("proxy_edge_p1.obj"), fx("proxy_edge_p2.obj")});
+  CHECK(q(r.union_volume) == "4");
+  CHECK(q(r.missed_volume) == "4");
+  CHECK(q(r.false_volume) == "0");
+  // the Boolean route (used before issue #14) cannot represent this union
+  CHECK_THROWS_AS(mesh_union(fx("proxy_edge_p1.obj"), fx("proxy_edge_p2.obj")), Error);
+  // and against one of them as the mesh: missed 0, false 2
+  const ProxyReport s = proxy_check(fx("proxy_edge_p1.obj"), {fx("proxy_edge_p1.obj"), fx("proxy_edge_p2.obj")});
+  CHECK(q(s.missed_volume) == "0");
+  CHECK(q(s.false_volume) == "2");
+}
+
 TEST_CASE("proxy corpus: an ETH stone's own hull, false volume = vol(hull) − vol(stone)", "[proxy][corpus]") {
   const std::string f = packoracle::test::data_root() + "/eth1100_subset/0068.obj";
   if (!std::ifstream(f)) {

@@ -8,6 +8,7 @@
 
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/proxy_check.hpp"
+#include "src/pack3d/solid_ops.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;
@@ -152,7 +153,7 @@ TEST_CASE("proxy inputs must be valid solids (typed error naming the piece)", "[
   }
 }
 
-TEST_CASE("property: inclusion-exclusion for random boxes, exact", "[property][proxy]") {
+TEST_CASE("property: union and intersection volumes of random boxes, exact", "[property][proxy]") {
   rc::prop("vol(A∪B) + vol(A∩B) = vol A + vol B", [] {
     auto coord = []() -> Rational { return Rational(*rc::gen::inRange(0, 12)) / 4; };
     auto ext = []() -> Rational { return Rational(*rc::gen::inRange(1, 9)) / 4; };
@@ -167,6 +168,17 @@ TEST_CASE("property: inclusion-exclusion for random boxes, exact", "[property][p
                 << ' ' << to_string(a.vertices[7].z) << " | " << to_string(b.vertices[0].x) << ' '
                 << to_string(b.vertices[0].y) << ' ' << to_string(b.vertices[0].z) << ' ' << to_string(b.vertices[7].x)
                 << ' ' << to_string(b.vertices[7].y) << ' ' << to_string(b.vertices[7].z) << std::endl;
+    // independent oracle for boxes: vol(A ∩ B) = Π max(0, min(hi) − max(lo)) (vertex 0 = lo, 7 = hi)
+    const Point3 &alo = a.vertices[0], &ahi = a.vertices[7], &blo = b.vertices[0], &bhi = b.vertices[7];
+    auto overlap = [](const Rational& l0, const Rational& h0, const Rational& l1, const Rational& h1) {
+      const Rational w = std::min(h0, h1) - std::max(l0, l1);
+      return sgn(w) > 0 ? w : Rational(0);
+    };
+    const Rational want_i = overlap(alo.x, ahi.x, blo.x, bhi.x) * overlap(alo.y, ahi.y, blo.y, bhi.y) *
+                            overlap(alo.z, ahi.z, blo.z, bhi.z);
+    // the patch-sum union (proxy-check's method) always answers, touching boxes included
+    RC_ASSERT(detail3d::union_volume({a, b}) == mesh_volume(a) + mesh_volume(b) - want_i);
+    RC_ASSERT(detail3d::union_volume({b, a}) == mesh_volume(a) + mesh_volume(b) - want_i);
     Rational u, i;
     try {
       u = mesh_volume(mesh_union(a, b));
@@ -176,13 +188,6 @@ TEST_CASE("property: inclusion-exclusion for random boxes, exact", "[property][p
       throw;
     }
     RC_ASSERT(u + i == mesh_volume(a) + mesh_volume(b));
-    // independent oracle for boxes: vol(A ∩ B) = Π max(0, min(hi) − max(lo)) (vertex 0 = lo, 7 = hi)
-    const Point3 &alo = a.vertices[0], &ahi = a.vertices[7], &blo = b.vertices[0], &bhi = b.vertices[7];
-    auto overlap = [](const Rational& l0, const Rational& h0, const Rational& l1, const Rational& h1) {
-      const Rational w = std::min(h0, h1) - std::max(l0, l1);
-      return sgn(w) > 0 ? w : Rational(0);
-    };
-    RC_ASSERT(i == overlap(alo.x, ahi.x, blo.x, bhi.x) * overlap(alo.y, ahi.y, blo.y, bhi.y) *
-                       overlap(alo.z, ahi.z, blo.z, bhi.z));
+    RC_ASSERT(i == want_i);
   });
 }

@@ -20,6 +20,9 @@ expect_exit 3 certify3d "$S/reflection.json"
 expect_output_contains '"code": "invalid_argument"'
 expect_exit 1 certify3d "$S/two_components_container.json"
 expect_output_contains '"inside": false'
+# issue #14 item 7: a 1e-30 overlap of gridded cubes is decided with a witness (was exit 70)
+expect_exit 1 certify3d "$S/tiny_overlap.json"
+expect_output_contains '"intersection_volume": "1/1875000000000000000000000000000"'
 expect_exit 2 certify3d "$S/stack.json" --format xml
 expect_exit 0 certify3d "$S/stack.json" --format text
 expect_output_contains 'stone top: valid volume=1 (1) inside drop=3/2 (vertex-face base)'

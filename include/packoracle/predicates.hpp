@@ -41,6 +41,10 @@ bool on_segment(const Point2& p, const Point2& s0, const Point2& s1);
 // Fewer than 3 distinct points, or all collinear: the distinct extreme points (0, 1 or 2 of them).
 Ring convex_hull(std::vector<Point2> points);
 
+// An exact point strictly inside a validated polygon (holes respected); no iteration cap, so thin
+// needles and slivers of any size get one (issue #14 item 7).
+Point2 interior_point(const Polygon& p);
+
 // B ⊆ A as closed sets (B inside A, touching allowed).
 bool contains(const Polygon& a, const Polygon& b);
 

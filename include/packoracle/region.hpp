@@ -23,6 +23,9 @@ struct Region {
 
 // Is p in the closed set described by the region?
 bool contains_point(const Region& r, const Point2& p);
+// Merges collinear closed segments that overlap or touch into maximal ones (degenerate segments
+// dropped); each result has a <lex b, the list is sorted lexicographically (issue #14: one copy).
+std::vector<Segment2> merge_collinear(std::vector<Segment2> segs);
 // Canonical order (faces by bottom-left vertex, segments and points lexicographically), so that
 // output is byte-identical for equal sets computed in different ways.
 void canonicalize(Region& r);

@@ -19,6 +19,8 @@ struct Point2 {
     return a.y < b.y || (a.y == b.y && a.x < b.x);
   }
 };
+// lexicographic (x, then y): the one canonical point order (sorting, dedupe, segment ends)
+inline bool lex_less(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 using Ring = std::vector<Point2>;
 
 struct Polygon {

@@ -1,20 +1,20 @@
 // Floating-point filter for the narrow phase of `certify` (issue #3, docs/certify2d.md §4).
-// Number model: each exact rational coordinate is held as a double x̃ with a proven bound
-// |x − x̃| ≤ e (mpq_get_d truncates: e = 2^-52·|x̃| + 2^-1000). A filter answer is returned only
-// when every sign it used is certain; otherwise the caller runs the exact predicates.
+// Number model: each exact vertex is held as its image in the one filtered kernel
+// (src/core/filtered_kernel.hpp, docs/filtered_kernel.md: doubles with a proven error bound). A
+// filter answer is returned only when every sign it used is certain; otherwise the caller runs the
+// exact predicates.
 #pragma once
 #include <vector>
 
 #include "packoracle/shape.hpp"
+#include "src/core/filtered_kernel.hpp"
 
 namespace packoracle::certify::detail {
 
-struct FBox {
-  double x0, y0, x1, y1;  // outward-rounded: contains the exact box
-};
+using FBox = fk::FBox;  // outward-rounded: contains the exact box
 
 struct FPoly {
-  std::vector<double> x, y, ex, ey;          // vertices of all rings, concatenated
+  std::vector<fk::FPoint> v;                 // vertices of all rings, concatenated
   std::vector<std::pair<int, int>> edges;    // vertex index pairs (directed, interior on the left)
   FBox box;
 };

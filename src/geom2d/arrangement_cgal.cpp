@@ -61,47 +61,6 @@ Point2 face_sample(Face f) {
   throw Error(ErrorCode::internal, "classify_arrangement: no sample point found for a face");
 }
 
-struct LineKey {  // canonical supporting line a·x + b·y = c of a segment, for merging
-  Rational a, b, c;
-  bool operator<(const LineKey& o) const {
-    if (a != o.a) return a < o.a;
-    if (b != o.b) return b < o.b;
-    return c < o.c;
-  }
-};
-LineKey line_of(const Point2& p, const Point2& q) {
-  Rational a = q.y - p.y, b = p.x - q.x;
-  // normalise: first non-zero of (a, b) is 1
-  const Rational s = a != 0 ? a : b;
-  a /= s;
-  b /= s;
-  return {a, b, a * p.x + b * p.y};
-}
-bool xy_less(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-
-std::vector<Segment2> merge_collinear(std::vector<Segment2> segs) {
-  std::map<LineKey, std::vector<Segment2>> by_line;
-  for (Segment2& s : segs) {
-    if (xy_less(s.b, s.a)) std::swap(s.a, s.b);
-    by_line[line_of(s.a, s.b)].push_back(s);
-  }
-  std::vector<Segment2> out;
-  for (auto& [key, list] : by_line) {
-    std::sort(list.begin(), list.end(), [](const Segment2& u, const Segment2& v) { return xy_less(u.a, v.a); });
-    Segment2 cur = list[0];
-    for (size_t i = 1; i < list.size(); ++i) {
-      if (!xy_less(cur.b, list[i].a)) {  // touches or overlaps
-        if (xy_less(cur.b, list[i].b)) cur.b = list[i].b;
-      } else {
-        out.push_back(cur);
-        cur = list[i];
-      }
-    }
-    out.push_back(cur);
-  }
-  return out;
-}
-
 }  // namespace
 
 void append_boundary_segments(const Polygon& p, std::vector<Segment2>& out) {

@@ -1,48 +1,23 @@
-// Exact 2D predicates (§1.1–1.2). Orientation uses a semi-static floating-point filter and falls
-// back to GMP whenever the filter cannot certify the sign (geogram/Shewchuk style).
+// Exact 2D predicates (§1.1–1.2). Signs go through the filtered kernel (src/core/filtered_kernel.hpp,
+// docs/filtered_kernel.md) and fall back to GMP whenever the filter cannot certify them.
 #include "packoracle/predicates.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "packoracle/error.hpp"
+#include "src/core/filtered_kernel.hpp"
 #include "src/geom2d/internal.hpp"
 
 namespace packoracle {
 
-namespace {
-constexpr double kUnit = 1.1102230246251565e-16;  // 2^-53
-
-// |x̃ − x| ≤ 2u|x| for mpq_get_d (truncation); return x̃ and its error bound.
-inline double approx(const Rational& v, double& err) {
-  double d = v.get_d();
-  err = 2 * kUnit * std::fabs(d) + 1e-300;
-  return d;
-}
-}  // namespace
-
 int orientation(const Point2& a, const Point2& b, const Point2& c) {
-  double eax, eay, ebx, eby, ecx, ecy;
-  const double ax = approx(a.x, eax), ay = approx(a.y, eay), bx = approx(b.x, ebx),
-               by = approx(b.y, eby), cx = approx(c.x, ecx), cy = approx(c.y, ecy);
-  const double d1 = bx - ax, d2 = cy - ay, d3 = by - ay, d4 = cx - ax;
-  // error of each difference: input errors plus one rounding
-  const double e1 = eax + ebx + kUnit * std::fabs(d1), e2 = eay + ecy + kUnit * std::fabs(d2),
-               e3 = eay + eby + kUnit * std::fabs(d3), e4 = eax + ecx + kUnit * std::fabs(d4);
-  const double p1 = d1 * d2, p2 = d3 * d4, det = p1 - p2;
-  const double bound = (std::fabs(d1) * e2 + std::fabs(d2) * e1 + e1 * e2 + kUnit * std::fabs(p1) +
-                        std::fabs(d3) * e4 + std::fabs(d4) * e3 + e3 * e4 + kUnit * std::fabs(p2) +
-                        kUnit * std::fabs(det)) * 1.0001 + 1e-290;
-  if (std::isfinite(det) && std::isfinite(bound)) {
-    if (det > bound) return 1;
-    if (det < -bound) return -1;
-  }
-  const Rational exact = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  return sgn(exact);
+  return fk::orientation(a, b, c, fk::approx(a), fk::approx(b), fk::approx(c));
 }
 
 bool on_segment(const Point2& p, const Point2& s0, const Point2& s1) {
-  if (orientation(s0, s1, p) != 0) return false;
+  if (fk::on_segment(fk::approx(p), fk::approx(s0), fk::approx(s1)) == 0) return false;
+  if (sgn((s1.x - s0.x) * (p.y - s0.y) - (s1.y - s0.y) * (p.x - s0.x)) != 0) return false;
   return std::min(s0.x, s1.x) <= p.x && p.x <= std::max(s0.x, s1.x) && std::min(s0.y, s1.y) <= p.y &&
          p.y <= std::max(s0.y, s1.y);
 }
@@ -117,34 +92,86 @@ std::vector<Edge> edges_of(const Polygon& p) {
   return out;
 }
 
-std::optional<Point2> nudge_inside_both(const Point2& base, const Rational& vx, const Rational& vy,
-                                        const Polygon& a, const Polygon& b) {
-  Rational t(1, 2);
-  for (int k = 0; k < 2000; ++k, t /= 2) {
-    Point2 c{base.x + t * vx, base.y + t * vy};
-    if (locate(c, a) == Location::inside && locate(c, b) == Location::inside) return c;
+namespace {
+// x of the crossings of the line y = y0 with the edges of p, sorted; y0 must not be a vertex y, so
+// every crossing is proper and int p ∩ {y = y0} = ∪_k (xs[2k], xs[2k+1]) (simple rings, §1.1).
+std::vector<Rational> crossings_at(const Polygon& p, const Rational& y0) {
+  std::vector<Rational> xs;
+  for (const Edge& e : edges_of(p)) {
+    const Point2 &a = *e.a, &b = *e.b;
+    if ((a.y < y0) != (b.y < y0)) xs.push_back(a.x + (y0 - a.y) * (b.x - a.x) / (b.y - a.y));
+  }
+  std::sort(xs.begin(), xs.end());
+  return xs;
+}
+// A point strictly inside both polygons on the line y = y0 (no vertex of a or b on it), if any.
+std::optional<Point2> common_point_on_line(const Polygon& a, const Polygon& b, const Rational& y0) {
+  const auto xa = crossings_at(a, y0), xb = crossings_at(b, y0);
+  for (size_t i = 0, j = 0; i + 1 < xa.size() && j + 1 < xb.size();) {
+    const Rational& lo = std::max(xa[i], xb[j]);
+    const Rational& hi = std::min(xa[i + 1], xb[j + 1]);
+    if (lo < hi) return Point2{(lo + hi) / 2, y0};
+    if (xa[i + 1] < xb[j + 1]) i += 2; else j += 2;
   }
   return std::nullopt;
 }
+}  // namespace
 
-Point2 interior_point(const Ring& ring) {
-  // A point strictly inside the ring: nudge from an edge midpoint to the interior side.
-  const int orient = sgn(twice_signed_area(ring));
-  for (size_t i = 0; i < ring.size(); ++i) {
-    const Point2& a = ring[i];
-    const Point2& b = ring[(i + 1) % ring.size()];
-    Point2 m{(a.x + b.x) / 2, (a.y + b.y) / 2};
-    Rational nx = -(b.y - a.y) * orient, ny = (b.x - a.x) * orient;
-    Rational t(1, 2);
-    for (int k = 0; k < 2000; ++k, t /= 2) {
-      Point2 c{m.x + t * nx, m.y + t * ny};
-      if (locate(c, ring) == Location::inside) return c;
+std::optional<Point2> witness_near(const Point2& base, const Polygon& a, const Polygon& b) {
+  // Events: vertex y's of a and b, and y's of proper crossings of an edge of a with one of b. In an
+  // open slab between consecutive events the edges keep their order, so int a ∩ int b meets the
+  // slab iff it meets any line of it. Near base the overlap is open and nonempty, so it meets the
+  // slab containing base.y, or one of the two slabs beside it when base.y is an event.
+  std::optional<Rational> below, above;
+  bool at_event = false;
+  auto note = [&](const Rational& y) {
+    if (y < base.y) {
+      if (!below || *below < y) below = y;
+    } else if (base.y < y) {
+      if (!above || y < *above) above = y;
+    } else {
+      at_event = true;
     }
+  };
+  const auto ea = edges_of(a), eb = edges_of(b);
+  for (const Edge& e : ea) note(e.a->y);
+  for (const Edge& e : eb) note(e.a->y);
+  // only crossings inside the vertex slab around base.y can be nearer events
+  auto spans = [&](const Edge& e) {
+    const Rational &y0 = std::min(e.a->y, e.b->y), &y1 = std::max(e.a->y, e.b->y);
+    return (!below || *below < y1) && (!above || y0 < *above);
+  };
+  for (const Edge& e : ea) {
+    if (!spans(e)) continue;
+    for (const Edge& f : eb)
+      if (spans(f) && segments_cross_properly(*e.a, *e.b, *f.a, *f.b))
+        note(proper_crossing_point(*e.a, *e.b, *f.a, *f.b).y);
   }
-  throw Error(ErrorCode::internal, "interior_point: no interior point found");
+  if (!at_event) return common_point_on_line(a, b, base.y);
+  if (below)
+    if (auto w = common_point_on_line(a, b, (*below + base.y) / 2)) return w;
+  if (above)
+    if (auto w = common_point_on_line(a, b, (base.y + *above) / 2)) return w;
+  return std::nullopt;
 }
 
+Point2 interior_point(const Ring& ring) { return packoracle::interior_point(Polygon{ring, {}}); }
+
 }  // namespace detail
+
+Point2 interior_point(const Polygon& p) {
+  // the line y0 halfway between the two lowest distinct vertex y's crosses the outer ring and no
+  // vertex; the middle of its first interior interval is strictly inside (issue #14 item 7)
+  std::vector<Rational> ys;
+  for (const detail::Edge& e : detail::edges_of(p)) ys.push_back(e.a->y);
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  if (ys.size() < 2) throw Error(ErrorCode::internal, "interior_point: polygon without area");
+  const Rational y0 = (ys[0] + ys[1]) / 2;
+  const auto xs = detail::crossings_at(p, y0);
+  if (xs.size() < 2 || !(xs[0] < xs[1])) throw Error(ErrorCode::internal, "interior_point: polygon not simple");
+  return {(xs[0] + xs[1]) / 2, y0};
+}
 
 using detail::Edge;
 using detail::edges_of;
@@ -193,18 +220,13 @@ std::optional<Point2> interiors_overlap(const Polygon& a, const Polygon& b) {
     for (const Edge& f : eb)
       if (segments_cross_properly(*e.a, *e.b, *f.a, *f.b)) {
         const Point2 x = detail::proper_crossing_point(*e.a, *e.b, *f.a, *f.b);
-        // direction into the left side of both edges (both interiors are on the left)
-        const Rational ex = e.b->x - e.a->x, ey = e.b->y - e.a->y;
-        const Rational fx = f.b->x - f.a->x, fy = f.b->y - f.a->y;
-        const int s = sgn(ex * fy - ey * fx);
-        if (auto w = detail::nudge_inside_both(x, (fx - ex) * s, (fy - ey) * s, a, b)) return w;
+        if (auto w = detail::witness_near(x, a, b)) return w;
         throw Error(ErrorCode::internal, "interiors_overlap: crossing witness not found");
       }
   // 2. boundary pieces of one polygon inside the other, or shared edges with interiors on the same side
   auto piece_test = [&](const Polygon& p, const Polygon& q) {
     return for_each_piece(p, q, [&](const Point2& m, const Edge& e) -> std::optional<Point2> {
       const Location l = locate(m, q);
-      const Rational nx = -(e.b->y - e.a->y), ny = e.b->x - e.a->x;  // left normal: into p
       bool overlap = l == Location::inside;
       if (l == Location::boundary) {
         for (const Edge& f : edges_of(q))
@@ -215,7 +237,7 @@ std::optional<Point2> interiors_overlap(const Polygon& a, const Polygon& b) {
           }
       }
       if (!overlap) return std::nullopt;
-      if (auto w = detail::nudge_inside_both(m, nx, ny, a, b)) return w;
+      if (auto w = detail::witness_near(m, a, b)) return w;
       throw Error(ErrorCode::internal, "interiors_overlap: boundary witness not found");
     });
   };
@@ -265,7 +287,7 @@ Rational clearance2(const Polygon& a, const Polygon& b) {
 }
 
 Ring convex_hull(std::vector<Point2> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(pts.begin(), pts.end(), lex_less);
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() < 3) return pts;
   Ring h(2 * pts.size());

@@ -24,6 +24,7 @@
 #include "packoracle/booleans.hpp"
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
+#include "src/core/filtered_kernel.hpp"
 #include "src/nest2d/feasible_internal.hpp"
 
 namespace packoracle {
@@ -52,24 +53,11 @@ inline double to_d(const Rational& v) {
   if (mpz_cmp_ui(v.get_den_mpz_t(), 1) == 0) return mpz_get_d(v.get_num_mpz_t());
   return v.get_d();
 }
-struct DPt {
-  double x, y;
-};
-inline DPt to_d(const Point2& p) { return {to_d(p.x), to_d(p.y)}; }
-
-// Sign of |b−a, c−a| from the doubles when the error bound proves it, else exact (predicates.hpp).
-// Each coordinate is within u|v| of the exact value (u = 2^-52), so with M = max |coordinate| the
-// determinant's error is below 50·u·M²; 64·u·M² is used. Outside [1e-100, 1e100] go exact.
-int orient(const Point2& a, const Point2& b, const Point2& c, const DPt& da, const DPt& db, const DPt& dc) {
-  const double m = std::max({std::fabs(da.x), std::fabs(da.y), std::fabs(db.x), std::fabs(db.y), std::fabs(dc.x),
-                             std::fabs(dc.y)});
-  if (m > 1e-100 && m < 1e100) {
-    const double det = (db.x - da.x) * (dc.y - da.y) - (db.y - da.y) * (dc.x - da.x);
-    const double bound = 64 * 2.220446049250313e-16 * m * m;
-    if (det > bound) return 1;
-    if (det < -bound) return -1;
-  }
-  return orientation(a, b, c);
+// Filtered orientation: the one filtered kernel (src/core/filtered_kernel.hpp, issue #14).
+using DPt = fk::FPoint;
+inline DPt to_d(const Point2& p) { return fk::approx(p); }
+inline int orient(const Point2& a, const Point2& b, const Point2& c, const DPt& da, const DPt& db, const DPt& dc) {
+  return fk::orientation(a, b, c, da, db, dc);
 }
 
 inline double dlo(const Rational& v) {
@@ -500,40 +488,7 @@ void verify_clearance_vertices(const FeasibleProblem& problem, const Region& reg
 }
 
 // ---- canonical form ------------------------------------------------------------------------------
-std::vector<Segment2> merge_collinear(const std::vector<Segment2>& edges) {
-  // supporting line: (0, slope, intercept) with parameter x, or (1, x, 0) with parameter y
-  std::map<std::tuple<int, Rational, Rational>, std::vector<std::pair<Rational, Rational>>> lines;
-  for (const Segment2& e : edges) {
-    if (e.a == e.b) continue;
-    if (e.a.x != e.b.x) {
-      const Rational m = (e.b.y - e.a.y) / (e.b.x - e.a.x), c = e.a.y - m * e.a.x;
-      lines[{0, m, c}].push_back({std::min(e.a.x, e.b.x), std::max(e.a.x, e.b.x)});
-    } else {
-      lines[{1, e.a.x, Rational(0)}].push_back({std::min(e.a.y, e.b.y), std::max(e.a.y, e.b.y)});
-    }
-  }
-  std::vector<Segment2> out;
-  for (auto& [line, iv] : lines) {
-    std::sort(iv.begin(), iv.end());
-    const auto& [vert, m, c] = line;
-    auto emit = [&, vert = vert, m = m, c = c](const Rational& lo, const Rational& hi) {
-      if (vert) out.push_back({{m, lo}, {m, hi}});
-      else out.push_back({{lo, m * lo + c}, {hi, m * hi + c}});
-    };
-    Rational lo = iv[0].first, hi = iv[0].second;
-    for (size_t i = 1; i < iv.size(); ++i) {
-      if (iv[i].first <= hi) {
-        if (iv[i].second > hi) hi = iv[i].second;
-      } else {
-        emit(lo, hi);
-        lo = iv[i].first;
-        hi = iv[i].second;
-      }
-    }
-    emit(lo, hi);
-  }
-  return out;
-}
+// merge_collinear: the one copy in packoracle/region.hpp (issue #14).
 
 namespace {
 // Drops straight-through vertices (prev, v, next collinear): the point set is unchanged, and the

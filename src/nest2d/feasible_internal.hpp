@@ -48,7 +48,6 @@ void verify_clearance_vertices(const FeasibleProblem& problem, const Region& reg
 // overlapping or contiguous edges merged into maximal segments, points on a face or an edge
 // dropped, then canonicalize().
 void finish_region(Region& region);
-std::vector<Segment2> merge_collinear(const std::vector<Segment2>& edges);
 
 // §1.5: bottom-left = lexicographic (y, then x) minimum over the faces' vertices, the edges'
 // endpoints and the points (the lexicographic minimum of a polygon is attained at a vertex);

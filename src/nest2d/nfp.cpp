@@ -14,6 +14,7 @@
 
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
+#include "src/core/filtered_kernel.hpp"
 #include "src/geom2d/internal.hpp"
 #include "src/nest2d/nest_internal.hpp"
 
@@ -22,42 +23,24 @@ namespace detail {
 
 namespace {
 
-// Double approximations for filters: get_d truncates (relative error < 2^-52); two ulps outward
-// make a box that surely contains the exact value.
-inline double down(const Rational& v) {
-  const double d = v.get_d();
-  return std::nextafter(std::nextafter(d, -INFINITY), -INFINITY);
-}
-inline double up(const Rational& v) {
-  const double d = v.get_d();
-  return std::nextafter(std::nextafter(d, INFINITY), INFINITY);
-}
-
+// Every filtered sign and box below comes from the one filtered kernel (src/core/filtered_kernel.hpp,
+// docs/filtered_kernel.md); when it cannot tell, GMP decides.
 struct Vec {
   Rational x, y;
-  double dx, dy;
+  fk::FPoint f;  // image of the exact vector
 };
 Vec make_vec(const Point2& a, const Point2& b) {
-  Vec v{b.x - a.x, b.y - a.y, 0, 0};
-  v.dx = v.x.get_d();
-  v.dy = v.y.get_d();
+  Vec v{b.x - a.x, b.y - a.y, {}};
+  v.f = fk::approx(Point2{v.x, v.y});
   return v;
 }
-// Filtered signs of cross(a, b) and dot(a, b): the double result decides when it exceeds a bound on
-// its error (inputs within 2u relative, 3 roundings), otherwise GMP decides.
 int cross_sign(const Vec& a, const Vec& b) {
-  const double p = a.dx * b.dy, q = a.dy * b.dx, d = p - q;
-  const double bound = (std::fabs(p) + std::fabs(q)) * 1e-15 + 1e-300;
-  if (d > bound) return 1;
-  if (d < -bound) return -1;
-  return sgn(a.x * b.y - a.y * b.x);
+  const int s = fk::cross(a.f, b.f);
+  return s != fk::kUnknown ? s : sgn(a.x * b.y - a.y * b.x);
 }
 int dot_sign(const Vec& a, const Vec& b) {
-  const double p = a.dx * b.dx, q = a.dy * b.dy, d = p + q;
-  const double bound = (std::fabs(p) + std::fabs(q)) * 1e-15 + 1e-300;
-  if (d > bound) return 1;
-  if (d < -bound) return -1;
-  return sgn(a.x * b.x + a.y * b.y);
+  const int s = fk::dot(a.f, b.f);
+  return s != fk::kUnknown ? s : sgn(a.x * b.x + a.y * b.y);
 }
 
 struct VertexCone {
@@ -101,18 +84,9 @@ bool in_cone(const Vec& d, const VertexCone& c) {
 
 Point2 add(const Point2& a, const Point2& b) { return {a.x + b.x, a.y + b.y}; }
 
-bool xy_less(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-
-struct DBox {
-  double x0, y0, x1, y1;
-};
-DBox dbox(const Point2& a, const Point2& b) {
-  return {std::min(down(a.x), down(b.x)), std::min(down(a.y), down(b.y)), std::max(up(a.x), up(b.x)),
-          std::max(up(a.y), up(b.y))};
-}
-inline bool dbox_meet(const DBox& p, const DBox& q) {
-  return p.x0 <= q.x1 && q.x0 <= p.x1 && p.y0 <= q.y1 && q.y0 <= p.y1;
-}
+using DBox = fk::FBox;  // outward rounded: contains the exact box
+inline DBox dbox(const Point2& a, const Point2& b) { return fk::box(a, b); }
+inline bool dbox_meet(const DBox& p, const DBox& q) { return fk::meet(p, q); }
 
 struct CSeg {
   Point2 a, b;
@@ -135,43 +109,28 @@ struct BEdge {
 };
 
 // ---- Fast direct overlap test (the classification of pieces and points) ------------------------
-// Double approximations with absolute error bounds (ex, ey) and a semi-static filter as in
-// predicates.cpp; when the filter cannot certify a sign, the exact GMP predicate decides.
-constexpr double kU = 1.1102230246251565e-16;  // 2^-53
+// Filtered signs on cached images; when the filter cannot certify a sign, the exact GMP predicate
+// decides.
 struct DPt {
   const Point2* p;
-  double x, y, ex, ey;
+  fk::FPoint f;                 // image of the exact point
   const Point2* off = nullptr;  // when set, the exact point is *p + *off (translated lazily)
 };
 // The exact point, built only when a filter fails (translating the moving part eagerly for every
 // probe dominated the cost on large parts).
 inline Rational exact_x(const DPt& d) { return d.off ? Rational(d.p->x + d.off->x) : d.p->x; }
 inline Rational exact_y(const DPt& d) { return d.off ? Rational(d.p->y + d.off->y) : d.p->y; }
-DPt dpt(const Point2& q) {
-  const double x = q.x.get_d(), y = q.y.get_d();
-  return {&q, x, y, 2 * kU * std::fabs(x) + 1e-300, 2 * kU * std::fabs(y) + 1e-300};
-}
+DPt dpt(const Point2& q) { return {&q, fk::approx(q)}; }
 int orient_f(const DPt& a, const DPt& b, const DPt& c) {
-  const double d1 = b.x - a.x, d2 = c.y - a.y, d3 = b.y - a.y, d4 = c.x - a.x;
-  const double e1 = a.ex + b.ex + kU * std::fabs(d1), e2 = a.ey + c.ey + kU * std::fabs(d2),
-               e3 = a.ey + b.ey + kU * std::fabs(d3), e4 = a.ex + c.ex + kU * std::fabs(d4);
-  const double p1 = d1 * d2, p2 = d3 * d4, det = p1 - p2;
-  const double bound = (std::fabs(d1) * e2 + std::fabs(d2) * e1 + e1 * e2 + kU * std::fabs(p1) + std::fabs(d3) * e4 +
-                        std::fabs(d4) * e3 + e3 * e4 + kU * std::fabs(p2) + kU * std::fabs(det)) * 1.0001 + 1e-290;
-  if (std::isfinite(det) && std::isfinite(bound)) {
-    if (det > bound) return 1;
-    if (det < -bound) return -1;
-  }
+  const int s = fk::orient(a.f, b.f, c.f);
+  if (s != fk::kUnknown) return s;
   if (!a.off && !b.off && !c.off) return orientation(*a.p, *b.p, *c.p);
   return orientation({exact_x(a), exact_y(a)}, {exact_x(b), exact_y(b)}, {exact_x(c), exact_y(c)});
 }
-// sign of u − v for approximations a ± ea, b ± eb of the exact values
-// sign of a.y − q.y from the approximations, exact when the filter cannot tell
+// sign of a.y − q.y, exact when the filter cannot tell
 int cmp_y(const DPt& a, const DPt& q) {
-  const double d = a.y - q.y, bound = (a.ey + q.ey + kU * std::fabs(d)) * 1.0001 + 1e-300;
-  if (d > bound) return 1;
-  if (d < -bound) return -1;
-  return cmp(exact_y(a), exact_y(q));
+  const int s = fk::cmp_y(a.f, q.f);
+  return s != fk::kUnknown ? s : cmp(exact_y(a), exact_y(q));
 }
 Location locate_ring_f(const DPt& q, const std::vector<DPt>& r) {
   int winding = 0;
@@ -200,10 +159,8 @@ struct DPoly {
   std::vector<std::vector<DPt>> rings;  // outer first
   DBox box;
 };
-DBox dpt_box(const DPt& a, const DPt& b) {
-  return {std::min(a.x - a.ex, b.x - b.ex), std::min(a.y - a.ey, b.y - b.ey), std::max(a.x + a.ex, b.x + b.ex),
-          std::max(a.y + a.ey, b.y + b.ey)};
-}
+// outward-rounded box of the exact points (issue #14: a probe box must contain its exact point)
+inline DBox dpt_box(const DPt& a, const DPt& b) { return fk::box(a.f, b.f); }
 Location locate_f(const DPt& q, const DPoly& poly) {
   const DBox qb = dpt_box(q, q);
   if (!dbox_meet(qb, poly.box)) return Location::outside;
@@ -281,17 +238,13 @@ thread_local size_t g_fallbacks = 0;  // full direct tests (stats only)
 // int(fixed_k) ∩ int(moving + p) ≠ ∅ for some k? Certificates first (a proper edge crossing; a
 // vertex or edge midpoint strictly inside the other polygon), then the full direct predicate.
 bool overlaps_fast(const FixedSet& fs, const Point2& p) {
-  const double px = p.x.get_d(), py = p.y.get_d();
+  const fk::FPoint fp = fk::approx(p);
   DPoly dm;
   {
     auto ring = [&](const Ring& r, const std::vector<DPt>& base) {
       std::vector<DPt> v;
       v.reserve(r.size());
-      for (size_t i = 0; i < r.size(); ++i) {
-        const double x = base[i].x + px, y = base[i].y + py;
-        v.push_back({&r[i], x, y, base[i].ex + 2 * kU * std::fabs(px) + kU * std::fabs(x) + 1e-300,
-                     base[i].ey + 2 * kU * std::fabs(py) + kU * std::fabs(y) + 1e-300, &p});
-      }
+      for (size_t i = 0; i < r.size(); ++i) v.push_back({&r[i], fk::translate(base[i].f, fp), &p});
       dm.rings.push_back(std::move(v));
     };
     ring(fs.moving->outer, fs.dm.rings[0]);
@@ -338,9 +291,7 @@ bool overlaps_fast(const FixedSet& fs, const Point2& p) {
         if (locate_f(q, f) == Location::inside) return true;
     for (const MEdge& m : medges) {
       if (!dbox_meet(m.box, f.box)) continue;
-      const double x = (m.a->x + m.b->x) / 2, y = (m.a->y + m.b->y) / 2;
-      const DPt q{m.mid, x, y, (m.a->ex + m.b->ex) / 2 + kU * std::fabs(x) + 1e-300,
-                  (m.a->ey + m.b->ey) / 2 + kU * std::fabs(y) + 1e-300, &p};
+      const DPt q{m.mid, fk::midpoint(m.a->f, m.b->f), &p};
       if (locate_f(q, f) == Location::inside) return true;
     }
     for (const auto& r : f.rings)
@@ -380,28 +331,8 @@ bool overlaps_any(const std::vector<Polygon>& fixed, const Polygon& moving, cons
 }
 
 void normalize_cracks(std::vector<Segment2>& edges, std::vector<Point2>& points) {
-  for (Segment2& s : edges)
-    if (xy_less(s.b, s.a)) std::swap(s.a, s.b);
-  // merge collinear segments that overlap or touch (repeat until stable; crack lists are short)
-  bool merged = true;
-  while (merged) {
-    merged = false;
-    for (size_t i = 0; i < edges.size() && !merged; ++i)
-      for (size_t j = i + 1; j < edges.size() && !merged; ++j) {
-        Segment2& s = edges[i];
-        const Segment2& t = edges[j];
-        if (orientation(s.a, s.b, t.a) != 0 || orientation(s.a, s.b, t.b) != 0) continue;
-        if (!(on_segment(t.a, s.a, s.b) || on_segment(t.b, s.a, s.b) || on_segment(s.a, t.a, t.b))) continue;
-        if (xy_less(t.a, s.a)) s.a = t.a;
-        if (xy_less(s.b, t.b)) s.b = t.b;
-        edges.erase(edges.begin() + static_cast<long>(j));
-        merged = true;
-      }
-  }
-  std::sort(edges.begin(), edges.end(), [](const Segment2& p, const Segment2& q) {
-    return xy_less(p.a, q.a) || (p.a == q.a && xy_less(p.b, q.b));
-  });
-  std::sort(points.begin(), points.end(), xy_less);
+  edges = merge_collinear(std::move(edges));  // maximal, sorted (region.hpp)
+  std::sort(points.begin(), points.end(), lex_less);
   points.erase(std::unique(points.begin(), points.end()), points.end());
   points.erase(std::remove_if(points.begin(), points.end(),
                               [&](const Point2& p) {
@@ -423,9 +354,9 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
                              }),
               raw.end());
   for (Segment2& s : raw)
-    if (xy_less(s.b, s.a)) std::swap(s.a, s.b);
+    if (lex_less(s.b, s.a)) std::swap(s.a, s.b);
   std::sort(raw.begin(), raw.end(), [](const Segment2& p, const Segment2& q) {
-    return xy_less(p.a, q.a) || (p.a == q.a && xy_less(p.b, q.b));
+    return lex_less(p.a, q.a) || (p.a == q.a && lex_less(p.b, q.b));
   });
   raw.erase(std::unique(raw.begin(), raw.end(), [](const Segment2& p, const Segment2& q) { return p.a == q.a && p.b == q.b; }),
             raw.end());
@@ -514,7 +445,7 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
   // 5. isolated crack points: a cut point all of whose incident pieces are in O lies in
   // int(closure) (∂closure near it would be made of incident pieces); it is a crack point iff no
   // overlap there.
-  std::sort(pts.begin(), pts.end(), [](const PointInfo& a, const PointInfo& b) { return xy_less(a.p, b.p); });
+  std::sort(pts.begin(), pts.end(), [](const PointInfo& a, const PointInfo& b) { return lex_less(a.p, b.p); });
   for (size_t i = 0; i < pts.size();) {
     size_t j = i;
     bool ok = true;

@@ -9,6 +9,9 @@
 // -ffast-math, no x87 extended precision).
 #pragma once
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 
 #include "packoracle/shape.hpp"
 
@@ -31,27 +34,13 @@ FNum approx(const Rational& v);
 FPoint approx(const Point2& p);
 // Image of the exact vector b − a (from the exact values, not from the cached doubles).
 FPoint approx_diff(const Point2& a, const Point2& b);
-// Images of p + t and of (a + b)/2 from the images of p, t, a, b.
-FPoint translate(const FPoint& p, const FPoint& t);
-FPoint midpoint(const FPoint& a, const FPoint& b);
-
-// sign(a − b) ∈ {−1, 0, 1}, or kUnknown. Answers 0 only when both are exact (e = 0).
-int cmp(double a, double ea, double b, double eb);
-inline int cmp_x(const FPoint& a, const FPoint& b) { return cmp(a.x, a.ex, b.x, b.ex); }
-inline int cmp_y(const FPoint& a, const FPoint& b) { return cmp(a.y, a.ey, b.y, b.ey); }
-// sign of det |b − a, c − a| ∈ {−1, 1}, or kUnknown (a zero determinant is never certified).
-int orient(const FPoint& a, const FPoint& b, const FPoint& c);
-// signs of u.x·v.y − u.y·v.x and u.x·v.x + u.y·v.y for exact vectors u, v, or kUnknown.
-int cross(const FPoint& u, const FPoint& v);
-int dot(const FPoint& u, const FPoint& v);
-// p on the closed segment [s0, s1]: 0 (certainly not) or kUnknown.
-int on_segment(const FPoint& p, const FPoint& s0, const FPoint& s1);
-
-FBox box(const FPoint& p);
-FBox box(const FPoint& a, const FPoint& b);
 FBox box(const Point2& p);
 FBox box(const Point2& a, const Point2& b);
 FBox box(const Ring& r);
+// Filter, then exact: the orientation sign the predicates use.
+int orientation(const Point2& a, const Point2& b, const Point2& c, const FPoint& fa, const FPoint& fb,
+                const FPoint& fc);
+
 inline FBox join(const FBox& a, const FBox& b) {
   return {std::fmin(a.x0, b.x0), std::fmin(a.y0, b.y0), std::fmax(a.x1, b.x1), std::fmax(a.y1, b.y1)};
 }
@@ -59,8 +48,118 @@ inline bool meet(const FBox& a, const FBox& b) {
   return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
 }
 
-// Filter, then exact: the signs the predicates use.
-int orientation(const Point2& a, const Point2& b, const Point2& c, const FPoint& fa, const FPoint& fb,
-                const FPoint& fc);
+// ---- hot paths, inline (constants and derivation: docs/filtered_kernel.md §2–5) ----------------
+namespace detail {
+constexpr double kU = 0x1p-53;            // unit roundoff of binary64, round to nearest
+constexpr double kTiny = 0x1p-480;        // |v| below this is cached as 0 ± kTiny (§2)
+constexpr double kGrow = 1 + 0x1p-40;     // covers the rounding of the bound itself (§4, ≤ 24 ops)
+constexpr double kEta = 0x1p-1000;        // covers every underflow (≤ 64 ops × 2^-1075) (§4)
+constexpr double kMax = 0x1p490;          // translate / midpoint results beyond this become NaN (§5)
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// sign of D1·D2 − D3·D4 (minus) or D1·D2 + D3·D4, where |Di − di| ≤ ei (§3–4).
+inline int sign_of(double d1, double e1, double d2, double e2, double d3, double e3, double d4, double e4,
+                   bool minus) {
+  const double p1 = d1 * d2, p2 = d3 * d4, r = minus ? p1 - p2 : p1 + p2;
+  const double b = (std::fabs(d1) * e2 + std::fabs(d2) * e1 + e1 * e2 + std::fabs(d3) * e4 + std::fabs(d4) * e3 +
+                    e3 * e4 + kU * (std::fabs(p1) + std::fabs(p2) + std::fabs(r))) * kGrow + kEta;
+  if (r > b) return 1;   // false when r or b is NaN
+  if (r < -b) return -1;
+  return kUnknown;
+}
+// image of the difference of two images: value, bound (§3: input errors plus one rounding)
+inline double diff(double b, double a, double eb, double ea, double& e) {
+  const double d = b - a;
+  e = (ea + eb + kU * std::fabs(d)) * kGrow + 0x1p-1074;  // + one underflow of kU·|d| (§4)
+  return d;
+}
+inline FNum bounded(double x, double e) {
+  if (!(std::fabs(x) <= kMax)) return {kNaN, kNaN};
+  return {x, e};
+}
+// one step to the next double toward −∞ / +∞ (= std::nextafter for finite t, inlined: it is on the
+// NFP probe path); ±inf stay
+inline double step_down(double t) {
+  if (!(std::fabs(t) <= std::numeric_limits<double>::max())) return t;
+  if (t == 0) return -0x1p-1074;
+  std::uint64_t b;
+  std::memcpy(&b, &t, sizeof b);
+  b = t > 0 ? b - 1 : b + 1;
+  std::memcpy(&t, &b, sizeof b);
+  return t;
+}
+inline double step_up(double t) { return -step_down(-t); }
+inline double lo(double x, double e) {
+  if (std::isnan(x)) return -kInf;
+  return e == 0 ? x : step_down(x - e);
+}
+inline double hi(double x, double e) {
+  if (std::isnan(x)) return kInf;
+  return e == 0 ? x : step_up(x + e);
+}
+}  // namespace detail
+
+
+// Outward-rounded box of an image (§5).
+inline FBox box(const FPoint& p) {
+  return {detail::lo(p.x, p.ex), detail::lo(p.y, p.ey), detail::hi(p.x, p.ex), detail::hi(p.y, p.ey)};
+}
+inline FBox box(const FPoint& a, const FPoint& b) { return join(box(a), box(b)); }
+
+// Images of p + t and of (a + b)/2 from the images of p, t, a, b (§5).
+inline FPoint translate(const FPoint& p, const FPoint& t) {
+  const double x = p.x + t.x, y = p.y + t.y;
+  const FNum fx = detail::bounded(x, (p.ex + t.ex + detail::kU * std::fabs(x)) * detail::kGrow + detail::kEta);
+  const FNum fy = detail::bounded(y, (p.ey + t.ey + detail::kU * std::fabs(y)) * detail::kGrow + detail::kEta);
+  return {fx.x, fy.x, fx.e, fy.e};
+}
+
+inline FPoint midpoint(const FPoint& a, const FPoint& b) {
+  const double x = (a.x + b.x) / 2, y = (a.y + b.y) / 2;
+  const FNum fx = detail::bounded(x, ((a.ex + b.ex) / 2 + detail::kU * std::fabs(x)) * detail::kGrow + detail::kEta);
+  const FNum fy = detail::bounded(y, ((a.ey + b.ey) / 2 + detail::kU * std::fabs(y)) * detail::kGrow + detail::kEta);
+  return {fx.x, fy.x, fx.e, fy.e};
+}
+
+// sign(a − b) ∈ {−1, 0, 1}, or kUnknown. Answers 0 only when both are exact (e = 0).
+inline int cmp(double a, double ea, double b, double eb) {
+  const double d = a - b;  // exact sign when both images are exact (round to nearest)
+  if (ea == 0 && eb == 0) {
+    if (std::isnan(d)) return kUnknown;
+    return (d > 0) - (d < 0);
+  }
+  const double bound = (ea + eb + detail::kU * std::fabs(d)) * detail::kGrow + detail::kEta;
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return kUnknown;
+}
+
+inline int cmp_x(const FPoint& a, const FPoint& b) { return cmp(a.x, a.ex, b.x, b.ex); }
+inline int cmp_y(const FPoint& a, const FPoint& b) { return cmp(a.y, a.ey, b.y, b.ey); }
+
+// sign of det |b − a, c − a| ∈ {−1, 1}, or kUnknown (a zero determinant is never certified).
+inline int orient(const FPoint& a, const FPoint& b, const FPoint& c) {
+  double e1, e2, e3, e4;
+  const double d1 = detail::diff(b.x, a.x, b.ex, a.ex, e1), d2 = detail::diff(c.y, a.y, c.ey, a.ey, e2);
+  const double d3 = detail::diff(b.y, a.y, b.ey, a.ey, e3), d4 = detail::diff(c.x, a.x, c.ex, a.ex, e4);
+  return detail::sign_of(d1, e1, d2, e2, d3, e3, d4, e4, true);
+}
+
+// signs of u.x·v.y − u.y·v.x and u.x·v.x + u.y·v.y for exact vectors u, v, or kUnknown.
+inline int cross(const FPoint& u, const FPoint& v) {
+  return detail::sign_of(u.x, u.ex, v.y, v.ey, u.y, u.ey, v.x, v.ex, true);
+}
+inline int dot(const FPoint& u, const FPoint& v) {
+  return detail::sign_of(u.x, u.ex, v.x, v.ex, u.y, u.ey, v.y, v.ey, false);
+}
+
+// p on the closed segment [s0, s1]: 0 (certainly not) or kUnknown.
+inline int on_segment(const FPoint& p, const FPoint& s0, const FPoint& s1) {
+  const FBox sb = box(s0, s1), pb = box(p);
+  if (!meet(sb, pb)) return 0;
+  const int o = orient(s0, s1, p);
+  return o == 1 || o == -1 ? 0 : kUnknown;
+}
 
 }  // namespace packoracle::fk

@@ -106,6 +106,10 @@ TEST_CASE("filtered kernel: images carry their stated bound", "[filtered_kernel]
   CHECK(fk::approx(pow10(-700)).e == 0x1p-480);
   CHECK(std::isnan(fk::approx(pow2(600)).x));
   CHECK(fk::approx(Rational(0)).e == 0);
+  for (double t : {1.0, -1.0, 0.0, -0.0, 0x1p-1074, -0x1p-1074, 0x1p-1022, -0x1p-1022, 4.0, -4.0, 1e300, -1e300, 0.1}) {
+    CHECK(fk::detail::step_down(t) == std::nextafter(t, -INFINITY));
+    CHECK(fk::detail::step_up(t) == std::nextafter(t, INFINITY));
+  }
   const fk::FBox hb = fk::box(Point2{pow2(600), -pow2(600)});
   CHECK(in_box(hb, Point2{pow2(600), -pow2(600)}));
 }

@@ -18,7 +18,8 @@ void note_skip(const std::string& reason) {
 }  // namespace packoracle::test
 
 int main(int argc, char* argv[]) {
-  if (const char* rc = std::getenv("RC_PARAMS")) std::cout << "RC_PARAMS=" << rc << "\n";
+  // flushed at once: a crashing property must still show its seed
+  if (const char* rc = std::getenv("RC_PARAMS")) std::cout << "RC_PARAMS=" << rc << std::endl;
   const int rc = Catch::Session().run(argc, argv);
   if (rc == 0 && packoracle::test::skipped > 0) {
     std::cout << "SKIP: " << packoracle::test::skipped << " test(s) skipped; exit 77\n";

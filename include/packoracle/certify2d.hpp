@@ -6,11 +6,13 @@
 // unknown digits is UNDECIDED (never a guess). No epsilon decides anything; --spacing and
 // --margin are user tolerances and are echoed in the output.
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "packoracle/json_io.hpp"
+#include "packoracle/rational.hpp"
 #include "packoracle/shape.hpp"
 
 namespace packoracle::certify {
@@ -76,7 +78,14 @@ struct Layout {
 
 enum class Touching { allowed, forbidden };
 enum class Verdict { feasible, infeasible, undecided };
-const char* to_string(Verdict v);
+constexpr const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::feasible: return "feasible";
+    case Verdict::infeasible: return "infeasible";
+    case Verdict::undecided: return "undecided";
+  }
+  return "?";
+}
 
 struct Options {
   NumberModel numbers = NumberModel::decimal;  // echoed only (the readers applied it)
@@ -87,7 +96,7 @@ struct Options {
   bool compute_union = true;  // union area of placed items when some overlap
 };
 
-// What the SVG / SMT writers need besides the JSON document.
+// What the SVG / SMT writers need besides the typed records.
 struct Figure {
   std::vector<Polygon> containers;      // per container
   std::vector<Polygon> placed;          // placed item polygons (midpoint rotation if enclosed)
@@ -97,12 +106,175 @@ struct Figure {
   std::vector<Point2> witnesses;
 };
 
+// --- the typed result (issue #9 "typed results first") -----------------------------------------
+// Number model of the Report: every figure is an exact GMP rational. Where a placement's rotation
+// is not a multiple of 90° the figure is a Measure holding an Enclosure instead: rigorous bounds
+// lower ≤ true value ≤ upper (docs/certify2d.md §3). `band` values are the exact rotation radii.
+// The kernel builds these values; JSON and text are written from them by src/io/certify_json.cpp.
+struct Enclosure {
+  Rational lower, upper;
+};
+using Measure = std::variant<Rational, Enclosure>;  // exact value, or enclosure when inexact
+
+enum class CheckStatus { pass, fail, undecided, not_checkable, not_requested, allowed };
+constexpr const char* to_string(CheckStatus s) {
+  switch (s) {
+    case CheckStatus::pass: return "pass";
+    case CheckStatus::fail: return "fail";
+    case CheckStatus::undecided: return "undecided";
+    case CheckStatus::not_checkable: return "not_checkable";
+    case CheckStatus::not_requested: return "not_requested";
+    case CheckStatus::allowed: return "allowed";
+  }
+  return "?";
+}
+
+struct Checks {  // one status per check, in output order
+  CheckStatus shapes_valid = CheckStatus::pass, demand = CheckStatus::pass, orientation = CheckStatus::pass;
+  CheckStatus containment = CheckStatus::pass, holes = CheckStatus::pass, quality_zones = CheckStatus::pass;
+  CheckStatus overlap = CheckStatus::pass, touching = CheckStatus::allowed, spacing = CheckStatus::not_requested;
+  CheckStatus margin = CheckStatus::not_requested;
+};
+
+// Violation records, one type per kind. `item` = placement index; `item_id` = its item type's id
+// (Frahan raw polygons: the placement index as text). Witnesses are exact points, verified with
+// exact predicates before they are reported.
+struct DemandViolation {  // copies placed ≠ demand (exact rule) or Σ placed > available (at_most)
+  DemandRule rule = DemandRule::exact;
+  std::string item_id;     // exact rule: the item type; at_most: empty
+  long required = 0;       // exact: demand; at_most: available
+  long placed = 0;
+  bool missing() const { return placed < required; }  // else "extra"
+};
+struct StockViolation {  // more copies of a bin used than its stock
+  std::string bin_id;
+  long stock = 0, used = 0;
+};
+struct OrientationViolation {
+  size_t item = 0;
+  std::string item_id;
+  Rational rotation, rotation_mod_360;
+  std::vector<Rational> allowed;
+};
+struct OutsideViolation {  // part of the item lies outside the container's outer ring
+  size_t item = 0;
+  std::string item_id;
+  std::optional<size_t> bin;  // bins layouts: the container index
+  Measure area_outside;
+  Point2 witness;  // strictly inside the item, strictly outside the container
+};
+struct HoleViolation {
+  size_t item = 0;
+  std::string item_id;
+  size_t hole = 0;
+  Measure area;    // area of item ∩ hole
+  Point2 witness;  // strictly inside both
+};
+struct ZoneViolation {
+  size_t item = 0;
+  std::string item_id;
+  size_t zone = 0;
+  long zone_quality = 0;
+  std::optional<long> min_quality;
+  Measure area;    // area of item ∩ zone
+  Point2 witness;  // strictly inside both
+};
+struct MarginViolation {
+  size_t item = 0;
+  std::string item_id;
+  Measure distance2;  // squared distance item → container boundary
+  Rational margin2;
+};
+struct OverlapViolation {
+  std::array<size_t, 2> items{};
+  std::array<std::string, 2> item_ids;
+  Measure area;    // area of A ∩ B
+  Point2 witness;  // strictly inside both
+};
+struct TouchingViolation {  // --touching forbidden
+  std::array<size_t, 2> items{};
+  std::array<std::string, 2> item_ids;
+  std::optional<Point2> contact;  // a vertex of one on the other's boundary
+};
+struct ClearanceViolation {
+  std::array<size_t, 2> items{};
+  std::array<std::string, 2> item_ids;
+  Measure distance2;  // squared clearance
+  Rational spacing2;
+};
+using Violation = std::variant<DemandViolation, StockViolation, OrientationViolation, OutsideViolation, HoleViolation,
+                               ZoneViolation, MarginViolation, OverlapViolation, TouchingViolation, ClearanceViolation>;
+enum class ViolationKind { demand, stock, orientation, outside_container, in_hole, quality_zone, margin, overlap, touching, clearance };
+inline ViolationKind kind_of(const Violation& v) { return static_cast<ViolationKind>(v.index()); }
+constexpr const char* to_string(ViolationKind k) {
+  constexpr const char* names[] = {"demand", "stock", "orientation", "outside_container", "in_hole",
+                                   "quality_zone", "margin", "overlap", "touching", "clearance"};
+  return names[static_cast<int>(k)];
+}
+
+// A check the enclosures could not decide (verdict undecided unless something else fails).
+enum class UndecidedCheck { containment, in_hole, quality_zone, margin, overlap, clearance };
+constexpr const char* to_string(UndecidedCheck c) {
+  constexpr const char* names[] = {"containment", "in_hole", "quality_zone", "margin", "overlap", "clearance"};
+  return names[static_cast<int>(c)];
+}
+struct Undecided {
+  UndecidedCheck check = UndecidedCheck::overlap;
+  std::vector<size_t> items;          // 1 placement (item checks) or 2 (pair checks)
+  std::vector<std::string> item_ids;  // their item type ids
+  std::optional<size_t> hole, zone;   // in_hole / quality_zone
+  std::string reason;
+  Rational band;                       // rotation radius (sum of both for pairs)
+  std::optional<Enclosure> clearance2;  // overlap: enclosure of the true squared clearance
+};
+
+struct InexactRotation {  // a placement whose cos/sin are enclosed, not exact
+  size_t item = 0;
+  std::string item_id;
+  Rational rotation;
+  Rational enclosure_width;     // width of the cos/sin enclosure intervals
+  Rational displacement_bound;  // the radius r of docs/certify2d.md §3
+};
+
+struct StripMetrics {
+  Rational length, height, density;
+  std::optional<Rational> used_length;  // nullopt when some rotation is enclosed
+};
+struct Metrics {
+  long placed_count = 0;
+  Rational placed_area, container_area, utilization;
+  std::optional<StripMetrics> strip;  // strip packing with width and height
+  Measure max_overlap_area = Rational(0);
+  std::optional<Measure> union_area;  // nullopt: not computed
+  long contained_count = 0;
+};
+
+// A claim of the layout compared with the exact figure (docs/certify2d.md §2.7).
+struct ClaimCheck {
+  std::string name, source, text;  // text: the claim as written
+  // a value claim: claimed = the text read exactly, compared to the digits given
+  std::optional<Rational> claimed_value, exact_value;
+  int digits = 0;
+  // a count claim ("n" or "n/m": the numerator is compared)
+  std::optional<long> claimed_count, exact_count;
+  bool agrees = false;
+  std::string note;
+};
+
 struct Report {
   Verdict verdict = Verdict::feasible;
-  OrderedJson doc;  // the documented output object (issue #3 schema)
+  std::string layout_name, format;
+  std::optional<std::string> instance;  // echoed when it is not the layout file itself (set by the CLI)
+  Options options;                      // echo
+  Checks checks;
+  std::vector<Violation> violations;    // in check order: demand, stock, orientation, per item, per pair
+  std::vector<Undecided> undecided;
+  std::vector<InexactRotation> inexact_rotations;
   long overlapping_pairs = 0, touching_pairs = 0, container_violations = 0, hole_violations = 0;
   long clearance_violations = 0, demand_violations = 0, orientation_violations = 0;
-  long zone_violations = 0, undecided_checks = 0;
+  long zone_violations = 0, undecided_checks = 0, candidate_pairs = 0;
+  Metrics metrics;
+  std::vector<ClaimCheck> claims;
   Figure figure;
 };
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "packoracle/certify2d.hpp"
+#include "packoracle/json_io.hpp"
 
 namespace packoracle::certify {
 

@@ -209,8 +209,8 @@ std::string emit_smt_layout(const Polygon& container, const std::vector<Polygon>
 std::string emit_smt_certificate(const certify::Layout& L, const certify::Report& r) {
   if (L.containers.size() != 1) throw Error(ErrorCode::invalid_argument, "--emit-smt needs a layout with one container");
   // exact polygons only: the enclosure midpoint of an irrational rotation is not the item
-  for (const auto& v : r.doc["inexact_rotations"])
-    throw Error(ErrorCode::invalid_argument, "--emit-smt needs exact placements (item " + std::to_string(v["item"].get<long>()) +
+  for (const certify::InexactRotation& v : r.inexact_rotations)
+    throw Error(ErrorCode::invalid_argument, "--emit-smt needs exact placements (item " + std::to_string(v.item) +
                                                  " has a rotation that is not a multiple of 90 degrees)");
   SmtLayoutExtras ex;
   const certify::Container& c = L.containers[0];

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "packoracle/certify2d.hpp"
+#include "packoracle/certify_json.hpp"
 #include "packoracle/emit_smt.hpp"
 #include "packoracle/layout_formats.hpp"
 #include "packoracle/svg.hpp"
@@ -40,73 +41,6 @@ certify::Options make_options(const CertOpts& o) {
   c.mpfr_bits = o.mpfr_bits;
   if (c.spacing < 0 || c.margin < 0) throw Error(ErrorCode::invalid_argument, "--spacing and --margin must be >= 0");
   return c;
-}
-
-std::string fmt_double(double d) {
-  std::ostringstream s;
-  s.precision(10);
-  s << d;
-  return s.str();
-}
-
-std::string text_summary(const OrderedJson& d) {
-  std::ostringstream s;
-  s << "verdict: " << d["verdict"].get<std::string>() << "\n";
-  if (d.contains("layout")) s << "layout: " << d["layout"].get<std::string>() << " (" << d["format"].get<std::string>() << ")\n";
-  const auto& c = d["counts"];
-  const auto& m = d["metrics"];
-  s << "placements: " << m["placed_count"].get<long>() << ", candidate pairs: " << c["candidate_pairs"].get<long>() << "\n";
-  s << "checks:";
-  for (auto it = d["checks"].begin(); it != d["checks"].end(); ++it) s << " " << it.key() << "=" << it.value().get<std::string>();
-  s << "\n";
-  auto encl = [](const OrderedJson& e) { return "in [" + e["lower"].get<std::string>() + ", " + e["upper"].get<std::string>() + "]"; };
-  s << "overlapping pairs: " << c["overlapping_pairs"].get<long>() << " (max area "
-    << (m["max_overlap_area"].is_null() ? encl(m["max_overlap_area_enclosure"]) : m["max_overlap_area"].get<std::string>()) << ")\n";
-  s << "outside container: " << c["container_violations"].get<long>() << ", in holes: " << c["hole_violations"].get<long>()
-    << ", quality zones: " << c["zone_violations"].get<long>() << "\n";
-  s << "touching pairs: " << d["touching_pairs"].get<long>() << ", undecided checks: " << c["undecided_checks"].get<long>() << "\n";
-  // worst violations: by area (overlap/outside/hole), then the rest in order
-  std::vector<const OrderedJson*> vs;
-  for (const auto& v : d["violations"]) vs.push_back(&v);
-  auto weight = [](const OrderedJson* v) {
-    for (const char* k : {"area_double", "area_outside_double"})
-      if (v->contains(k)) return (*v)[k].get<double>();
-    for (const char* k : {"area_enclosure", "area_outside_enclosure"})
-      if (v->contains(k)) return (*v)[k]["upper_double"].get<double>();
-    return -1.0;
-  };
-  std::stable_sort(vs.begin(), vs.end(), [&](auto* a, auto* b) { return weight(a) > weight(b); });
-  if (!vs.empty()) s << "worst violations (" << vs.size() << " in all):\n";
-  for (size_t k = 0; k < vs.size() && k < 10; ++k) {
-    const OrderedJson& v = *vs[k];
-    s << "  " << v["kind"].get<std::string>();
-    if (v.contains("items")) s << " items " << v["items"][0].get<long>() << "," << v["items"][1].get<long>();
-    if (v.contains("item")) s << " item " << v["item"].get<long>();
-    if (v.contains("item_id")) s << " (id " << v["item_id"].get<std::string>() << ")";
-    if (v.contains("area")) s << " area " << v["area"].get<std::string>() << " (~" << fmt_double(v["area_double"]) << ")";
-    if (v.contains("area_outside")) s << " area outside " << v["area_outside"].get<std::string>() << " (~" << fmt_double(v["area_outside_double"]) << ")";
-    if (v.contains("area_enclosure")) s << " area " << encl(v["area_enclosure"]);
-    if (v.contains("area_outside_enclosure")) s << " area outside " << encl(v["area_outside_enclosure"]);
-    if (v.contains("distance2")) s << " distance^2 " << v["distance2"].get<std::string>();
-    if (v.contains("distance2_enclosure")) s << " distance^2 " << encl(v["distance2_enclosure"]);
-    if (v.contains("witness_double")) s << " witness (" << fmt_double(v["witness_double"][0]) << ", " << fmt_double(v["witness_double"][1]) << ")";
-    if (v.contains("placed")) s << " placed " << v["placed"].dump() << " demand " << (v.contains("demand") ? v["demand"].dump() : v["available"].dump());
-    if (v.contains("rotation")) s << " rotation " << v["rotation"].get<std::string>();
-    if (v.contains("bin_id")) s << " bin " << v["bin_id"].get<std::string>() << " used " << v["used"].dump() << " stock " << v["stock"].dump();
-    s << "\n";
-  }
-  for (const auto& u : d["undecided"]) s << "  undecided " << u["check"].get<std::string>() << ": " << u["reason"].get<std::string>() << "\n";
-  s << "metrics: placed area " << m["placed_area"].get<std::string>() << " (~" << fmt_double(m["placed_area_double"]) << "), utilization ~"
-    << fmt_double(m["utilization_double"]);
-  if (!m["density"].is_null()) s << ", density ~" << fmt_double(m["density_double"]) << ", strip length " << m["strip_length"].get<std::string>();
-  s << "\n";
-  for (const auto& cl : d["claims"]) {
-    s << "claim " << cl["name"].get<std::string>() << ": claimed " << cl["claimed"].dump() << ", exact ";
-    if (cl["exact"].is_string()) s << "~" << fmt_double(cl["exact_double"]);
-    else s << cl["exact"].dump();
-    s << ", agrees to the digits given: " << (cl["agrees_to_digits_given"].get<bool>() ? "yes" : "NO") << "\n";
-  }
-  return s.str();
 }
 
 void write_svg(const Layout& L, const Report& r, const std::string& path) {
@@ -146,7 +80,7 @@ std::vector<std::pair<Layout, Report>> run_one(const std::string& path, const st
   std::vector<std::pair<Layout, Report>> out;
   for (Layout& L : certify::read_layouts(rq)) {
     Report r = certify::certify(L, co);
-    if (!L.instance_path.empty() && L.instance_path != path) r.doc["instance"] = L.instance_path;
+    if (!L.instance_path.empty() && L.instance_path != path) r.instance = L.instance_path;
     out.emplace_back(std::move(L), std::move(r));
   }
   return out;
@@ -192,7 +126,8 @@ ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
         for (auto& [L, r] : run_one(j.layout_abs, j.instance_abs, o, co)) {
           OrderedJson doc = OrderedJson::object();
           doc["file"] = j.layout;
-          for (auto it = r.doc.begin(); it != r.doc.end(); ++it) doc[it.key()] = it.value();
+          const OrderedJson rd = certify::to_json(r);
+          for (auto it = rd.begin(); it != rd.end(); ++it) doc[it.key()] = it.value();
           text += doc.dump() + "\n";
           const int w = r.verdict == Verdict::infeasible ? 2 : r.verdict == Verdict::undecided ? 1 : 0;
           worst[k] = std::max(worst[k], w);
@@ -283,14 +218,14 @@ void add_certify_command(CLI::App& app, Runner& runner) {
       if (!o->smt.empty()) write_smt(results[0].first, results[0].second, o->smt);
       std::string text;
       if (o->format == "text") {
-        for (auto& [L, r] : results) text += text_summary(r.doc) + (results.size() > 1 ? "\n" : "");
+        for (auto& [L, r] : results) text += certify::text_summary(r) + (results.size() > 1 ? "\n" : "");
       } else if (results.size() == 1 && o->layout.empty() && results[0].first.format != "frahan") {
-        text = dump(results[0].second.doc);
+        text = dump(certify::to_json(results[0].second));
       } else if (results.size() == 1 && !o->layout.empty()) {
-        text = dump(results[0].second.doc);
+        text = dump(certify::to_json(results[0].second));
       } else {
         OrderedJson arr = OrderedJson::array();
-        for (auto& [L, r] : results) arr.push_back(r.doc);
+        for (auto& [L, r] : results) arr.push_back(certify::to_json(r));
         text = dump(arr);
       }
       write_text_file(o->output, text);

@@ -9,15 +9,17 @@
 #include "packoracle/certify2d.hpp"
 #include "packoracle/layout_formats.hpp"
 #include "packoracle/predicates.hpp"
+#include "tests/certify2d/certified.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;
 using namespace packoracle::certify;
+using packoracle::test::Certified;
 using packoracle::test::Q;
 
 namespace {
 
-Report run(const std::string& text, Options opt = {}, NumberModel model = NumberModel::decimal) {
+Certified run(const std::string& text, Options opt = {}, NumberModel model = NumberModel::decimal) {
   ReadRequest rq;
   rq.layout_path = "test.json";
   rq.numbers = model;
@@ -36,13 +38,13 @@ const std::string kUnit = R"({"id": "u", "shape": {"outer": [[0,0],[1,0],[1,1],[
 std::string at(const std::string& x, const std::string& y, const std::string& item = "u", const std::string& rot = "0") {
   return R"({"item": ")" + item + R"(", "rotation": ")" + rot + R"(", "translation": [")" + x + R"(", ")" + y + R"("]})";
 }
-std::string kind_of(const Report& r, size_t k) { return r.doc["violations"][k]["kind"].get<std::string>(); }
+std::string kind_of(const Certified& r, size_t k) { return r.doc["violations"][k]["kind"].get<std::string>(); }
 Point2 witness(const OrderedJson& v) { return {Q(v["witness"][0].get<std::string>().c_str()), Q(v["witness"][1].get<std::string>().c_str())}; }
 
 }  // namespace
 
 TEST_CASE("overlap: exact area and verified witness; disjoint negative", "[certify]") {
-  Report r = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("1/2", "1/4")));
+  Certified r = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("1/2", "1/4")));
   CHECK(r.verdict == Verdict::infeasible);
   CHECK(r.overlapping_pairs == 1);
   const auto& v = r.doc["violations"][0];
@@ -54,7 +56,7 @@ TEST_CASE("overlap: exact area and verified witness; disjoint negative", "[certi
   CHECK(locate(w, r.figure.placed[1]) == Location::inside);
   CHECK(r.doc["metrics"]["union_area"] == "13/8");
 
-  Report ok = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("2", "0")));
+  Certified ok = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("2", "0")));
   CHECK(ok.verdict == Verdict::feasible);
   CHECK(ok.overlapping_pairs == 0);
   CHECK(ok.touching_pairs == 0);
@@ -64,27 +66,27 @@ TEST_CASE("overlap: exact area and verified witness; disjoint negative", "[certi
 
 TEST_CASE("touching is not overlapping; --touching forbidden rejects it", "[certify]") {
   const std::string doc = strip_doc("10", "10", kUnit, at("0", "0") + "," + at("1", "1/2"));
-  Report r = run(doc);
+  Certified r = run(doc);
   CHECK(r.verdict == Verdict::feasible);
   CHECK(r.touching_pairs == 1);
   Options o;
   o.touching = Touching::forbidden;
-  Report f = run(doc, o);
+  Certified f = run(doc, o);
   CHECK(f.verdict == Verdict::infeasible);
   REQUIRE(f.doc["violations"].size() == 1);
   CHECK(kind_of(f, 0) == "touching");
   // corner-to-corner contact is touching too
-  Report corner = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("1", "1")));
+  Certified corner = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("1", "1")));
   CHECK(corner.touching_pairs == 1);
   CHECK(corner.verdict == Verdict::feasible);
 }
 
 TEST_CASE("strip containment: exactly on the wall is inside; beyond it reports the exact area", "[certify]") {
-  Report wall = run(strip_doc("2", "1", kUnit, at("0", "0") + "," + at("1", "0")));
+  Certified wall = run(strip_doc("2", "1", kUnit, at("0", "0") + "," + at("1", "0")));
   CHECK(wall.verdict == Verdict::feasible);
   CHECK(wall.container_violations == 0);
   CHECK(wall.doc["metrics"]["utilization"] == "1");
-  Report out = run(strip_doc("2", "1", kUnit, at("0", "0") + "," + at("5/4", "0")));
+  Certified out = run(strip_doc("2", "1", kUnit, at("0", "0") + "," + at("5/4", "0")));
   CHECK(out.verdict == Verdict::infeasible);
   REQUIRE(out.container_violations == 1);
   const auto& v = out.doc["violations"][0];
@@ -102,7 +104,7 @@ TEST_CASE("non-convex sheet: full containment, not vertex-only", "[certify]") {
   const std::string tri = R"({"id": "t", "shape": {"outer": [[0,0],[2.5,0],[0,2.5]]}})";
   const std::string doc = R"({"packoracle_layout": 1, )" + sheet + R"(, "items": [)" + tri + R"(], "placements": [)" +
                           at("1/2", "1/2", "t") + "]}";
-  Report r = run(doc);
+  Certified r = run(doc);
   CHECK(r.verdict == Verdict::infeasible);
   REQUIRE(r.container_violations == 1);
   CHECK(r.doc["violations"][0]["area_outside"] == "9/8");
@@ -120,27 +122,27 @@ TEST_CASE("sheet holes: overlap reported with area, touching the hole is legal",
   auto doc = [&](const std::string& x, const std::string& y) {
     return R"({"packoracle_layout": 1, )" + sheet + R"(, "items": [{"id": "s", "shape": {"outer": [[0,0],[2,0],[2,2],[0,2]]}}], "placements": [)" + at(x, y, "s") + "]}";
   };
-  Report bad = run(doc("3", "3"));
+  Certified bad = run(doc("3", "3"));
   CHECK(bad.verdict == Verdict::infeasible);
   REQUIRE(bad.hole_violations == 1);
   CHECK(bad.doc["violations"][0]["kind"] == "in_hole");
   CHECK(bad.doc["violations"][0]["area"] == "1");
-  Report ok = run(doc("2", "4"));  // right edge on the hole's left edge
+  Certified ok = run(doc("2", "4"));  // right edge on the hole's left edge
   CHECK(ok.verdict == Verdict::feasible);
   // an item surrounding the hole completely also overlaps it
-  Report around = run(R"({"packoracle_layout": 1, )" + sheet + R"(, "items": [{"id": "b", "shape": {"outer": [[0,0],[4,0],[4,4],[0,4]]}}], "placements": [)" + at("3", "3", "b") + "]}");
+  Certified around = run(R"({"packoracle_layout": 1, )" + sheet + R"(, "items": [{"id": "b", "shape": {"outer": [[0,0],[4,0],[4,4],[0,4]]}}], "placements": [)" + at("3", "3", "b") + "]}");
   CHECK(around.hole_violations == 1);
   CHECK(around.doc["violations"][0]["area"] == "4");
 }
 
 TEST_CASE("demand: missing and extra copies; exact demand passes", "[certify]") {
-  Report missing = run(strip_doc("10", "10", kUnit, at("0", "0")));
+  Certified missing = run(strip_doc("10", "10", kUnit, at("0", "0")));
   CHECK(missing.verdict == Verdict::infeasible);
   REQUIRE(missing.demand_violations == 1);
   CHECK(missing.doc["violations"][0]["problem"] == "missing");
   CHECK(missing.doc["violations"][0]["placed"] == 1);
   CHECK(missing.doc["violations"][0]["demand"] == 2);
-  Report extra = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("2", "0") + "," + at("4", "0")));
+  Certified extra = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("2", "0") + "," + at("4", "0")));
   CHECK(extra.doc["violations"][0]["problem"] == "extra");
   CHECK(run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("2", "0"))).demand_violations == 0);
 }
@@ -148,16 +150,16 @@ TEST_CASE("demand: missing and extra copies; exact demand passes", "[certify]") 
 TEST_CASE("orientation: angles compared modulo 360 exactly", "[certify]") {
   const std::string item = R"({"id": "r", "shape": {"outer": [[0,0],[2,0],[2,1],[0,1]]}, "orientations": [0, 270]})";
   // −90 ≡ 270: allowed; the rotated rectangle is [0,1]×[−2,0] + t
-  Report ok = run(strip_doc("10", "10", item, at("1", "3", "r", "-90")));
+  Certified ok = run(strip_doc("10", "10", item, at("1", "3", "r", "-90")));
   CHECK(ok.verdict == Verdict::feasible);
   CHECK(bounding_box(ok.figure.placed[0]).min.y == 1);
-  Report bad = run(strip_doc("10", "10", item, at("3", "1", "r", "450")));  // 450 ≡ 90
+  Certified bad = run(strip_doc("10", "10", item, at("3", "1", "r", "450")));  // 450 ≡ 90
   CHECK(bad.verdict == Verdict::infeasible);
   REQUIRE(bad.orientation_violations == 1);
   CHECK(bad.doc["violations"][0]["rotation_mod_360"] == "90");
   // −180 is exact: (x, y) ↦ (−x, −y)
   const std::string any = R"({"id": "r", "shape": {"outer": [[0,0],[2,0],[2,1],[0,1]]}, "orientations": [180]})";
-  Report half = run(strip_doc("10", "10", any, at("2", "1", "r", "-180")));
+  Certified half = run(strip_doc("10", "10", any, at("2", "1", "r", "-180")));
   CHECK(half.verdict == Verdict::feasible);
   CHECK(bounding_box(half.figure.placed[0]).min.x == 0);
 }
@@ -166,7 +168,7 @@ TEST_CASE("spacing and margin: exact squared distances", "[certify]") {
   const std::string doc = strip_doc("10", "10", kUnit, at("1", "1") + "," + at("9/4", "1"));  // gap 1/4
   Options o;
   o.spacing = Q("1/2");
-  Report r = run(doc, o);
+  Certified r = run(doc, o);
   CHECK(r.verdict == Verdict::infeasible);
   REQUIRE(r.clearance_violations == 1);
   CHECK(r.doc["violations"][0]["distance2"] == "1/16");
@@ -174,7 +176,7 @@ TEST_CASE("spacing and margin: exact squared distances", "[certify]") {
   CHECK(run(doc, o).verdict == Verdict::feasible);
   Options m;
   m.margin = Q("3/2");
-  Report mr = run(doc, m);
+  Certified mr = run(doc, m);
   CHECK(mr.verdict == Verdict::infeasible);
   CHECK(mr.doc["violations"][0]["kind"] == "margin");
   CHECK(mr.doc["violations"][0]["distance2"] == "1");
@@ -185,11 +187,11 @@ TEST_CASE("spacing and margin: exact squared distances", "[certify]") {
 TEST_CASE("part in part: an item in another item's hole of exactly its size is legal", "[certify]") {
   const std::string host = R"({"id": "host", "shape": {"outer": [[0,0],[26,0],[26,26],[0,26]], "holes": [[[5,5],[21,5],[21,21],[5,21]]]}})";
   const std::string fill = R"({"id": "fill", "shape": {"outer": [[0,0],[16,0],[16,16],[0,16]]}})";
-  Report r = run(strip_doc("30", "30", host + "," + fill, at("0", "0", "host") + "," + at("5", "5", "fill")));
+  Certified r = run(strip_doc("30", "30", host + "," + fill, at("0", "0", "host") + "," + at("5", "5", "fill")));
   CHECK(r.verdict == Verdict::feasible);
   CHECK(r.touching_pairs == 1);
   CHECK(r.doc["metrics"]["placed_area"] == "676");  // 26² − 16² + 16²
-  Report shifted = run(strip_doc("30", "30", host + "," + fill, at("0", "0", "host") + "," + at("11/2", "5", "fill")));
+  Certified shifted = run(strip_doc("30", "30", host + "," + fill, at("0", "0", "host") + "," + at("11/2", "5", "fill")));
   CHECK(shifted.verdict == Verdict::infeasible);
   CHECK(shifted.doc["violations"][0]["area"] == "8");  // 1/2 × 16
 }
@@ -201,7 +203,7 @@ TEST_CASE("quality zones: min_quality q may use zones of quality >= q only", "[c
   };
   CHECK(run(doc(R"(, "min_quality": 2)")).verdict == Verdict::feasible);
   CHECK(run(doc(R"(, "min_quality": 1)")).verdict == Verdict::feasible);
-  Report hi = run(doc(R"(, "min_quality": 3)"));
+  Certified hi = run(doc(R"(, "min_quality": 3)"));
   CHECK(hi.verdict == Verdict::infeasible);
   REQUIRE(hi.zone_violations == 1);
   CHECK(hi.doc["violations"][0]["area"] == "1/4");
@@ -212,39 +214,39 @@ TEST_CASE("1-ulp overlaps under binary64 and binary32", "[certify][adversarial]"
   // 1 − 2^-53 is a double; 1 − 2^-24 is a float
   const std::string d64 = "0.99999999999999988897769753748434595763683319091796875";
   const std::string d32 = "0.999999940395355224609375";
-  Report a = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at(d64, "0")), {}, NumberModel::binary64);
+  Certified a = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at(d64, "0")), {}, NumberModel::binary64);
   CHECK(a.verdict == Verdict::infeasible);
   CHECK(a.doc["violations"][0]["area"] == "1/9007199254740992");
   // binary32 rounds 1 − 2^-53 to 1: the squares only touch
-  Report b = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at(d64, "0")), {}, NumberModel::binary32);
+  Certified b = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at(d64, "0")), {}, NumberModel::binary32);
   CHECK(b.verdict == Verdict::feasible);
   CHECK(b.touching_pairs == 1);
-  Report c = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at(d32, "0")), {}, NumberModel::binary32);
+  Certified c = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at(d32, "0")), {}, NumberModel::binary32);
   CHECK(c.doc["violations"][0]["area"] == "1/16777216");
   // decimal text 0.1 + 0.2 style: 0.3 exact vs double
-  Report dec = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("0.99999999999999999999", "0")));
+  Certified dec = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("0.99999999999999999999", "0")));
   CHECK(dec.doc["violations"][0]["area"] == "1/100000000000000000000");
-  Report dec64 = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("0.99999999999999999999", "0")), {}, NumberModel::binary64);
+  Certified dec64 = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("0.99999999999999999999", "0")), {}, NumberModel::binary64);
   CHECK(dec64.verdict == Verdict::feasible);  // rounds to 1.0
 }
 
 TEST_CASE("slivers and vertex on edge", "[certify][adversarial]") {
   const std::string bar = R"({"id": "bar", "shape": {"outer": [[0,0],[1000,0],[1000,1],[0,1]]}, "demand": 2})";
-  Report s = run(strip_doc("2000", "10", bar, at("0", "0", "bar") + "," + at("1/2", "0.999999999", "bar")));
+  Certified s = run(strip_doc("2000", "10", bar, at("0", "0", "bar") + "," + at("1/2", "0.999999999", "bar")));
   CHECK(s.verdict == Verdict::infeasible);
   CHECK(s.doc["violations"][0]["area"] == "1999/2000000000");  // 999.5 × 10^-9
   // a triangle whose apex lies exactly on the square's top edge: touching only
   const std::string sq = R"({"id": "u", "shape": {"outer": [[0,0],[1,0],[1,1],[0,1]]}})";
   const std::string tri = R"({"id": "tri", "shape": {"outer": [[0,1],[-1,0],[1,0]]}})";
-  Report v = run(strip_doc("10", "10", sq + "," + tri, at("2", "0") + "," + at("5/2", "1", "tri")));
+  Certified v = run(strip_doc("10", "10", sq + "," + tri, at("2", "0") + "," + at("5/2", "1", "tri")));
   // the triangle's base runs along y = 1 from x = 3/2 to 7/2, sharing the square's top edge [2, 3]
   CHECK(v.overlapping_pairs == 0);
   CHECK(v.touching_pairs == 1);
   const std::string down = R"({"id": "tri", "shape": {"outer": [[0,0],[1,1],[-1,1]]}})";  // apex at the origin
-  Report apex = run(strip_doc("10", "10", sq + "," + down, at("2", "0") + "," + at("5/2", "1", "tri")));
+  Certified apex = run(strip_doc("10", "10", sq + "," + down, at("2", "0") + "," + at("5/2", "1", "tri")));
   CHECK(apex.touching_pairs == 1);
   CHECK(apex.verdict == Verdict::feasible);
-  Report in = run(strip_doc("10", "10", sq + "," + down, at("2", "0") + "," + at("5/2", "0.999999999999", "tri")));
+  Certified in = run(strip_doc("10", "10", sq + "," + down, at("2", "0") + "," + at("5/2", "0.999999999999", "tri")));
   CHECK(in.overlapping_pairs == 1);
   CHECK(in.doc["violations"][0]["area"] == "1/1000000000000000000000000");  // (10^-12)²
 }
@@ -264,21 +266,21 @@ TEST_CASE("rotations: MPFR enclosures, decided and undecided", "[certify][rotati
   CHECK(reduce_degrees(Q("720")) == 0);
 
   // far apart: decided feasible with one inexact rotation reported
-  Report far = run(strip_doc("10", "10", kUnit, at("2", "2", "u", "45") + "," + at("5", "5")));
+  Certified far = run(strip_doc("10", "10", kUnit, at("2", "2", "u", "45") + "," + at("5", "5")));
   CHECK(far.verdict == Verdict::feasible);
   CHECK(far.doc["inexact_rotations"].size() == 1);
   // deep overlap: decided infeasible
-  Report deep = run(strip_doc("10", "10", kUnit, at("2", "2", "u", "45") + "," + at("2", "2")));
+  Certified deep = run(strip_doc("10", "10", kUnit, at("2", "2", "u", "45") + "," + at("2", "2")));
   CHECK(deep.verdict == Verdict::infeasible);
   CHECK(deep.overlapping_pairs == 1);
   // the rotated square's fixed vertex (the origin of its frame) touches the other square's corner:
   // touching for the true angle, but the enclosure cannot separate it from a tiny overlap
-  Report touch = run(strip_doc("10", "10", kUnit, at("2", "2", "u", "45") + "," + at("2", "1")));
+  Certified touch = run(strip_doc("10", "10", kUnit, at("2", "2", "u", "45") + "," + at("2", "1")));
   CHECK(touch.verdict == Verdict::undecided);
   REQUIRE(touch.doc["undecided"].size() == 1);
   CHECK(touch.doc["undecided"][0]["check"] == "overlap");
   // rotated item crossing the strip wall deeply: decided outside
-  Report wall = run(strip_doc("10", "10", kUnit, at("0", "5", "u", "45") + "," + at("5", "5")));
+  Certified wall = run(strip_doc("10", "10", kUnit, at("0", "5", "u", "45") + "," + at("5", "5")));
   CHECK(wall.container_violations == 1);
   CHECK(wall.verdict == Verdict::infeasible);
 }
@@ -293,7 +295,7 @@ TEST_CASE("claims: agreement to the digits given", "[certify]") {
   CHECK(agrees_to_digits_given(Q("1/2"), "1"));  // 0.5 rounds either way: a tie agrees
   CHECK_FALSE(agrees_to_digits_given(Q("1/3"), "0.3334"));
   const std::string doc = R"({"packoracle_layout": 1, "strip": {"width": 4, "height": 1}, "items": [{"id": "u", "shape": {"outer": [[0,0],[1,0],[1,1],[0,1]]}}], "placements": [{"item": "u"}], "claims": {"density": 0.25, "utilization": 0.35}})";
-  Report r = run(doc);
+  Certified r = run(doc);
   REQUIRE(r.doc["claims"].size() == 2);
   CHECK(r.doc["claims"][0]["exact"] == "1/4");
   CHECK(r.doc["claims"][0]["agrees_to_digits_given"] == true);
@@ -331,7 +333,7 @@ TEST_CASE("jagua-rs instance + solution: f32 reading and the instance key", "[ce
   REQUIRE(L.size() == 1);
   CHECK(L[0].kind == LayoutKind::strip);
   CHECK(*L[0].strip_width == Q("31/10"));
-  Report r = certify::certify(L[0], Options{});
+  Certified r = certify::certify(L[0], Options{});
   CHECK(r.verdict == Verdict::feasible);
   CHECK(r.doc["metrics"]["density"] == "25/62");  // 2.5 / (3.1 · 2)
   CHECK(r.doc["claims"][0]["agrees_to_digits_given"] == true);  // 0.403225... → 0.40323
@@ -348,11 +350,11 @@ TEST_CASE("jagua-rs bin packing: bins with holes, quality zones, stock", "[certi
   REQUIRE(ok.size() == 1);
   CHECK(ok[0].kind == LayoutKind::bins);
   CHECK(ok[0].containers.size() == 2);
-  Report r = certify::certify(ok[0], Options{});
+  Certified r = certify::certify(ok[0], Options{});
   CHECK(r.verdict == Verdict::feasible);  // item 1 touches the hole's corner only
   CHECK(r.doc["metrics"]["utilization"] == "1/11");  // 11 / (96 + 25)
   rq.layout_path = std::string(PACKORACLE_FIXTURES) + "/certify2d/bpp_mini_bad.solution.json";
-  Report b = certify::certify(read_layouts(rq).at(0), Options{});
+  Certified b = certify::certify(read_layouts(rq).at(0), Options{});
   CHECK(b.verdict == Verdict::infeasible);
   CHECK(b.hole_violations == 1);
   CHECK(b.zone_violations == 1);
@@ -369,7 +371,7 @@ TEST_CASE("jagua-rs bin packing: bins with holes, quality zones, stock", "[certi
 TEST_CASE("touching under --touching forbidden reports an exact contact point", "[certify]") {
   Options o;
   o.touching = Touching::forbidden;
-  Report f = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("1", "1/2")), o);
+  Certified f = run(strip_doc("10", "10", kUnit, at("0", "0") + "," + at("1", "1/2")), o);
   REQUIRE(f.doc["violations"].size() == 1);
   const auto& c = f.doc["violations"][0]["contact"];
   CHECK(c[0] == "1");
@@ -381,7 +383,7 @@ TEST_CASE("jagua-rs ExtSPOutput: instance keys and solution in one file", "[cert
     {"id": 0, "demand": 1, "allowed_orientations": [], "shape": {"type": "simple_polygon", "data": [[0,0],[1,0],[1,1],[0,1]]}}],
     "solution": {"strip_width": 2, "layout": {"container_id": 0, "placed_items": [
       {"item_id": 0, "transformation": {"rotation": 0.0, "translation": [0.5, 0]}}]}, "density": 0.5}})";
-  Report r = run(doc);
+  Certified r = run(doc);
   CHECK(r.verdict == Verdict::feasible);
   CHECK(r.doc["format"] == "jagua-spp");
   CHECK(r.doc["metrics"]["density"] == "1/2");
@@ -414,7 +416,7 @@ TEST_CASE("exact interior points: needles and slivers down to area 1e-700", "[ce
   rq.layout_path = packoracle::test::fixture("certify2d/needle_outside.json");
   auto layouts = read_layouts(rq);
   REQUIRE(layouts.size() == 1);
-  const Report r = certify::certify(layouts[0], Options{});
+  const Certified r = certify::certify(layouts[0], Options{});
   CHECK(r.verdict == Verdict::infeasible);
   REQUIRE(r.container_violations == 1);
   const OrderedJson& v = r.doc["violations"][0];
@@ -440,13 +442,13 @@ TEST_CASE("rotation radius end to end: 64-bit enclosures never give the opposite
     o.mpfr_bits = bits;
     return certify::certify(layouts[0], o);
   };
-  const Report gap64 = certify_fixture("rot64_gap_above.json", 64);
+  const Certified gap64 = certify_fixture("rot64_gap_above.json", 64);
   CHECK(gap64.verdict == Verdict::undecided);
   CHECK(gap64.overlapping_pairs == 0);
-  const Report below64 = certify_fixture("rot64_overlap_below.json", 64);
+  const Certified below64 = certify_fixture("rot64_overlap_below.json", 64);
   CHECK(below64.verdict == Verdict::undecided);
   CHECK(certify_fixture("rot64_gap_above.json", 256).verdict == Verdict::feasible);
-  const Report below256 = certify_fixture("rot64_overlap_below.json", 256);
+  const Certified below256 = certify_fixture("rot64_overlap_below.json", 256);
   CHECK(below256.verdict == Verdict::infeasible);
   REQUIRE(below256.overlapping_pairs == 1);
   // an area on midpoint polygons is an enclosure, never a bare p/q

@@ -154,7 +154,7 @@ TEST_CASE("corpus: Frahan claimed layouts, pair counts cross-checked with Boolea
           if (a > max_area) max_area = a;
         }
       CHECK(r.overlapping_pairs == pairs);
-      CHECK(r.doc["metrics"]["max_overlap_area"] == to_string(max_area));
+      CHECK(std::get<Rational>(r.metrics.max_overlap_area) == max_area);
       CHECK(r.verdict == (pairs > 0 || r.container_violations + r.hole_violations > 0 ? Verdict::infeasible : Verdict::feasible));
     }
   }

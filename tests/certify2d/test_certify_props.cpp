@@ -123,7 +123,7 @@ TEST_CASE("quarter-turn pairs near touching: verdict equals the Boolean intersec
     RC_ASSERT(r.verdict == (overlap ? Verdict::infeasible : Verdict::feasible));
     RC_ASSERT((r.overlapping_pairs == 1) == overlap);
     RC_ASSERT((r.touching_pairs == 1) == (!overlap && intersects(a, b)));
-    if (overlap) RC_ASSERT(r.doc["violations"][0]["area"] == to_string(area));
+    if (overlap) RC_ASSERT(std::get<Rational>(std::get<OverlapViolation>(r.violations.at(0)).area) == area);
   });
 }
 
@@ -200,9 +200,8 @@ TEST_CASE("rotated item below an exact flat item at a known gap: never the oppos
     else RC_ASSERT(r.verdict != Verdict::feasible);
     // a decided overlap prints an area enclosure, never a bare p/q (issue #14 item 1)
     if (r.verdict == Verdict::infeasible) {
-      const OrderedJson& v = r.doc["violations"][0];
-      RC_ASSERT(v.contains("area_enclosure"));
-      RC_ASSERT(!v.contains("area"));
+      const Measure& m = std::get<OverlapViolation>(r.violations.at(0)).area;
+      RC_ASSERT(std::holds_alternative<Enclosure>(m));
       // the true overlap is the corner triangle: the corner is a right angle whose edges leave
       // at α and 90° − α below the horizontal (α = θ mod 90°), depth d = −gap, area d²/sin 2α
       // while the triangle stays within the flat item and the rectangle's edges (by hand)
@@ -210,8 +209,8 @@ TEST_CASE("rotated item below an exact flat item at a known gap: never the oppos
       const double d = -gap.get_d();
       if (d / std::sin(alpha) < 1 && d / std::cos(alpha) < 1) {
         const double truth = d * d / std::sin(2 * alpha);
-        RC_ASSERT(Rational(v["area_enclosure"]["lower"].get<std::string>()).get_d() <= truth * (1 + 1e-9));
-        RC_ASSERT(Rational(v["area_enclosure"]["upper"].get<std::string>()).get_d() >= truth * (1 - 1e-9));
+        RC_ASSERT(std::get<Enclosure>(m).lower.get_d() <= truth * (1 + 1e-9));
+        RC_ASSERT(std::get<Enclosure>(m).upper.get_d() >= truth * (1 - 1e-9));
         RC_TAG("area checked");
       }
     }

@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
       GeosResult g = geos_check(h, r.figure.placed, L.containers[0].shape);
       const double tg = seconds_since(t1);
       std::printf("  %-10s %8zu %12.3f %12.3f %10ld %12ld %10ld   verdict %s\n", dia ? "diamonds" : "squares", L.placements.size(), te, tg,
-                  r.touching_pairs, g.touching, r.doc["counts"]["candidate_pairs"].get<long>(), to_string(r.verdict));
+                  r.touching_pairs, g.touching, r.candidate_pairs, to_string(r.verdict));
     }
   GEOS_finish_r(h);
   return 0;

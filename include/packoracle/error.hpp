@@ -52,6 +52,9 @@ ExitCode exit_code_for(ErrorCode code);
 bool is_valid_utf8(std::string_view s);
 // s with every byte that is not part of a valid UTF-8 sequence written as the text "\xNN".
 std::string escape_invalid_utf8(std::string_view s);
+// For text a person reads (documents, SVG, stderr): as escape_invalid_utf8, and also every C0 control
+// byte except TAB, LF, CR, and DEL written as "\xNN", so no input can drive a terminal or break XML.
+std::string escape_for_display(std::string_view s);
 
 // The message is stored with escape_invalid_utf8 applied, so it can always be written as JSON.
 class Error : public std::runtime_error {

@@ -159,7 +159,7 @@ ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
       lines[k] = std::move(text);
       const size_t d = ++done;
       std::lock_guard<std::mutex> g(err_mu);
-      std::cerr << "certify: [" << d << "/" << jobs.size() << "] " << j.layout << ": " << summary << "\n";
+      std::cerr << "certify: [" << d << "/" << jobs.size() << "] " << escape_for_display(j.layout) << ": " << escape_for_display(summary) << "\n";
     }
   };
   const int nthreads = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<size_t>(1, jobs.size()))));

@@ -83,7 +83,7 @@ void add_mesh_check(CLI::App& app, Runner& runner) {
       for (auto it = doc.begin(); it != doc.end(); ++it) full[it.key()] = it.value();
       emit(opts->output, opts->format, full);
       if (!r.valid) {
-        std::cerr << "packoracle: error: " << r.error->what() << "\n";
+        std::cerr << "packoracle: error: " << escape_for_display(r.error->what()) << "\n";
         return ExitCode::invalid_input;
       }
       return ExitCode::ok;

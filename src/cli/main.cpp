@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "packoracle/json_io.hpp"
@@ -22,7 +23,7 @@ static void report(const Error& e) {
   OrderedJson doc = OrderedJson::object();
   doc["error"] = std::move(err);
   write_text_file("-", dump(doc));  // claims the output first (issue #14 item 9)
-  std::cerr << "packoracle: error: " << e.what() << "\n";
+  std::cerr << "packoracle: error: " << escape_for_display(e.what()) << "\n";
 }
 
 // --time-limit above this is no limit (31 years; also keeps the nanosecond deadline in range).
@@ -57,7 +58,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
+    // CLI11 echoes the offending argument: shown escaped, like every other message (issue #14 item 6).
+    std::ostringstream out, err;
+    const int rc = app.exit(e, out, err);
+    std::cout << escape_for_display(out.str());
+    std::cerr << escape_for_display(err.str());
     return rc == 0 ? 0 : static_cast<int>(ExitCode::usage);
   }
   const double time_limit = time_limit_text.empty() ? 0 : *parse_seconds(time_limit_text);

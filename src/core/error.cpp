@@ -1,5 +1,7 @@
 #include "packoracle/error.hpp"
 
+#include <algorithm>
+
 namespace packoracle {
 
 const char* to_string(ErrorCode code) {
@@ -73,17 +75,23 @@ bool is_valid_utf8(std::string_view s) {
   return true;
 }
 
-std::string escape_invalid_utf8(std::string_view s) {
+static std::string escape_bytes(std::string_view s, bool controls) {
   static const char* hex = "0123456789ABCDEF";
+  auto is_control = [](unsigned char c) { return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f; };
   std::string out;
   out.reserve(s.size());
   for (size_t i = 0; i < s.size();) {
     const size_t n = utf8_sequence_length(s, i);
-    if (n == 0) {
-      const auto c = static_cast<unsigned char>(s[i++]);
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
+    const auto c = static_cast<unsigned char>(s[i]);
+    // C1 controls U+0080..U+009F are the two bytes C2 80..C2 9F.
+    const bool c1 = n == 2 && c == 0xC2 && static_cast<unsigned char>(s[i + 1]) <= 0x9F;
+    if (n == 0 || (controls && ((n == 1 && is_control(c)) || c1))) {
+      for (size_t k = 0; k < std::max<size_t>(n, 1); ++k) {
+        const auto b = static_cast<unsigned char>(s[i++]);
+        out += "\\x";
+        out += hex[b >> 4];
+        out += hex[b & 15];
+      }
     } else {
       out.append(s.substr(i, n));
       i += n;
@@ -91,6 +99,9 @@ std::string escape_invalid_utf8(std::string_view s) {
   }
   return out;
 }
+
+std::string escape_invalid_utf8(std::string_view s) { return escape_bytes(s, false); }
+std::string escape_for_display(std::string_view s) { return escape_bytes(s, true); }
 
 static std::string render(ErrorCode code, const std::string& message, std::optional<long> item,
                           std::optional<long> vertex) {

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -106,10 +107,15 @@ std::string read_text_file(const std::string& path) {
     ss << std::cin.rdbuf();
     return ss.str();
   }
+  // A directory opens as a stream on Linux and reads as nothing: it must not become an empty input
+  // (an empty mesh turned a scene into "infeasible"); every read failure is io_error, exit 3.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(ErrorCode::io_error, "cannot read '" + path + "': it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorCode::io_error, "cannot read '" + path + "'");
   std::ostringstream ss;
-  ss << in.rdbuf();
+  if (in.peek() != std::ifstream::traits_type::eof()) ss << in.rdbuf();
+  if (in.bad()) throw Error(ErrorCode::io_error, "error reading '" + path + "'");
   return ss.str();
 }
 
@@ -124,14 +130,16 @@ void write_text_file(const std::string& path, const std::string& text) {
   // The watchdog already printed "undecided" and is ending the process: print nothing.
   if (!claim_output(OutputClaimant::run))
     for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
+  // Every document goes out through here: no input byte reaches a terminal or an XML file raw.
+  const std::string shown = escape_for_display(text);
   if (path == "-") {
-    std::cout << text;
+    std::cout << shown;
     std::cout.flush();
     return;
   }
   std::ofstream out(path, std::ios::binary);
   if (!out) throw Error(ErrorCode::io_error, "cannot write '" + path + "'");
-  out << text;
+  out << shown;
   if (!out) throw Error(ErrorCode::io_error, "error writing '" + path + "'");
 }
 

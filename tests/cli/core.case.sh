@@ -128,3 +128,26 @@ expect_output_contains '{"file":"own_feasible.json","verdict":"feasible"'
 expect_utf8 "batch list"
 [ "$(printf '%s\n' "$OUT" | grep -c '^{"file":')" -eq 2 ]; check "batch: one line per entry" $?
 rm -rf "$T"
+# Found by the independent verifier after the issue #14 fixes: usage errors echoed raw argv bytes;
+# a directory read as an empty mesh turned a scene into "infeasible" (exit 1); control characters
+# in names reached the text report and the SVG raw (ESC sequences, an XML file that does not parse).
+T=$(mktemp -d)
+for args in "validate $FIX/shapes/square_with_hole.json --numbers bin$(printf '\377')" \
+            "--time-limit 1$(printf '\377') validate $FIX/shapes/square_with_hole.json" \
+            "validate $FIX/shapes/square_with_hole.json --numb$(printf '\377')ers binary64"; do
+  # shellcheck disable=SC2086
+  expect_exit 2 $args
+  printf '%s' "$ERR" | iconv -f UTF-8 -t UTF-8 >/dev/null 2>&1; check "usage error stderr is UTF-8: $args" $?
+  expect_stderr_contains '\xFF'
+done
+mkdir "$T/dir_as_mesh.obj"
+printf '{"container":{"box":{"min":[0,0,0],"max":[1,1,1]}},"stones":[{"id":1,"mesh":"dir_as_mesh.obj"}]}' > "$T/scene.json"
+expect_exit 3 certify3d "$T/scene.json"; expect_output_contains '"code": "io_error"'
+expect_exit 3 mesh-check "$T/dir_as_mesh.obj"; expect_output_contains '"code": "io_error"'
+expect_exit 3 validate "$T"; expect_output_contains '"code": "io_error"'
+expect_exit 1 certify "$FIX/certify2d/control_chars_in_name.json" --format text
+case "$OUT" in *$(printf '\033')*|*$(printf '\001')*) check "text report has no raw control bytes" 1;; *) check "text report has no raw control bytes" 0;; esac
+expect_output_contains 'n\x1B[31mRED\x01'
+expect_exit 1 certify "$FIX/certify2d/control_chars_in_name.json" --svg "$T/c.svg"
+/usr/bin/python3 -c "import sys, xml.dom.minidom as m; m.parse(sys.argv[1])" "$T/c.svg"; check "svg with control characters in names is well-formed XML" $?
+rm -rf "$T"

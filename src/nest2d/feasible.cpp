@@ -45,38 +45,17 @@ struct Phase {
   }
 };
 
-// ---- floating boxes, used only to prune (widened so they never exclude a true contact) -----------
-struct DBox {
-  double x0, y0, x1, y1;
-};
-// |to_d(v) − v| ≤ 2^-52 |v| (truncation); integers skip the division
-inline double to_d(const Rational& v) {
-  if (mpz_cmp_ui(v.get_den_mpz_t(), 1) == 0) return mpz_get_d(v.get_num_mpz_t());
-  return v.get_d();
-}
+// ---- floating boxes, used only to prune: the kernel's outward-rounded boxes (issue #14) ---------
+using DBox = fk::FBox;
 // Filtered orientation: the one filtered kernel (src/core/filtered_kernel.hpp, issue #14).
 using DPt = fk::FPoint;
 inline DPt to_d(const Point2& p) { return fk::approx(p); }
 inline int orient(const Point2& a, const Point2& b, const Point2& c, const DPt& da, const DPt& db, const DPt& dc) {
   return fk::orientation(a, b, c, da, db, dc);
 }
-
-inline double dlo(const Rational& v) {
-  const double d = to_d(v);
-  return d - (std::fabs(d) * 1e-12 + 1e-300);
-}
-inline double dhi(const Rational& v) {
-  const double d = to_d(v);
-  return d + (std::fabs(d) * 1e-12 + 1e-300);
-}
-DBox dbox(const Point2& a, const Point2& b) {
-  return {std::min(dlo(a.x), dlo(b.x)), std::min(dlo(a.y), dlo(b.y)), std::max(dhi(a.x), dhi(b.x)),
-          std::max(dhi(a.y), dhi(b.y))};
-}
-DBox dbox(const Box2& b) { return {dlo(b.min.x), dlo(b.min.y), dhi(b.max.x), dhi(b.max.y)}; }
-inline bool dmeet(const DBox& a, const DBox& b) {
-  return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
-}
+inline DBox dbox(const Point2& a, const Point2& b) { return fk::box(a, b); }
+inline DBox dbox(const Box2& b) { return fk::box(b.min, b.max); }
+inline bool dmeet(const DBox& a, const DBox& b) { return fk::meet(a, b); }
 
 // ---- exact boxes ---------------------------------------------------------------------------------
 void grow(Box2& b, const Point2& p, bool& first) {
@@ -121,7 +100,7 @@ inline const Rational& key(const Point2& p, bool ux) { return ux ? p.x : p.y; }
 
 // 0: disjoint; 1: one common point, written to p; 3: the same, a proper crossing (interior to both
 // segments); 2: a collinear overlap [p, q]. The caller has
-// already checked that the (widened) boxes meet; da..dd are the double images of a..d.
+// already checked that the (outward-rounded) boxes meet; da..dd are the double images of a..d.
 int intersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d, const DPt& da, const DPt& db,
               const DPt& dc, const DPt& dd, Point2& p, Point2& q) {
   const int o1 = orient(a, b, c, da, db, dc), o2 = orient(a, b, d, da, db, dd);
@@ -154,8 +133,6 @@ int intersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d
   }
   return 1;
 }
-
-bool xy_less(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
 template <class F>
 void for_each_ring_edge(const Polygon& p, F f) {
@@ -226,21 +203,20 @@ Region feasible_combine(const Region& a, const std::vector<Nfp>& nfps, bool lowe
     rboxes.push_back(bounding_box(f));
     rdboxes.push_back(dbox(rboxes.back()));
   }
-  // the double boxes only skip work (they are widened); every decision is exact
-  auto near = [](const DBox& b, double x, double y) { return b.x0 <= x && x <= b.x1 && b.y0 <= y && y <= b.y1; };
+  // the double boxes only skip work (they contain the exact boxes); every decision is exact
   auto in_r = [&](const Point2& p) {
-    const double x = p.x.get_d(), y = p.y.get_d();
+    const DBox pb = fk::box(p);
     for (size_t i = 0; i < out.faces.size(); ++i)
-      if (near(rdboxes[i], x, y) && in_closed_box(rboxes[i], p) && locate(p, out.faces[i]) != Location::outside)
+      if (dmeet(rdboxes[i], pb) && in_closed_box(rboxes[i], p) && locate(p, out.faces[i]) != Location::outside)
         return true;
     return false;
   };
   auto member = [&](const Point2& p) {  // p ∈ F: p ∈ A and p in no open overlap locus
     ++st.member_calls;
     if (!in_closed_box(abox, p) || !contains_point(a, p)) return false;
-    const double x = p.x.get_d(), y = p.y.get_d();
+    const DBox pb = fk::box(p);
     for (size_t j = 0; j < nfps.size(); ++j)
-      if (near(ndboxes[j], x, y) && in_open_box(nboxes[j], p) && in_overlap_locus(nfps[j], p)) return false;
+      if (dmeet(ndboxes[j], pb) && in_open_box(nboxes[j], p) && in_overlap_locus(nfps[j], p)) return false;
     return true;
   };
 
@@ -347,24 +323,24 @@ Region feasible_combine(const Region& a, const std::vector<Nfp>& nfps, bool lowe
     }
   }
   st.ms_split = clock.lap();
-  std::sort(cpts.begin(), cpts.end(), xy_less);
+  std::sort(cpts.begin(), cpts.end(), lex_less);
   cpts.erase(std::unique(cpts.begin(), cpts.end()), cpts.end());
   // A proper crossing of two closure edges through which nothing else passes is not an isolated
   // point of L: locally C_j, C_k are two transversal half-planes, and the quadrant outside both is
   // free (then p ∈ R) or covered by a closure, a ∂A edge or an IFP part through p, which would
   // have recorded another hit at p (docs/feasible.md).
-  std::sort(crossings.begin(), crossings.end(), xy_less);
+  std::sort(crossings.begin(), crossings.end(), lex_less);
   {
     std::vector<Point2> keep;
     for (size_t i = 0; i < crossings.size();) {
       size_t j = i + 1;
       while (j < crossings.size() && crossings[j] == crossings[i]) ++j;
-      if (j - i > 1 || std::binary_search(cpts.begin(), cpts.end(), crossings[i], xy_less)) keep.push_back(crossings[i]);
+      if (j - i > 1 || std::binary_search(cpts.begin(), cpts.end(), crossings[i], lex_less)) keep.push_back(crossings[i]);
       i = j;
     }
     const size_t n = cpts.size();
     cpts.insert(cpts.end(), keep.begin(), keep.end());
-    std::inplace_merge(cpts.begin(), cpts.begin() + n, cpts.end(), xy_less);
+    std::inplace_merge(cpts.begin(), cpts.begin() + n, cpts.end(), lex_less);
     cpts.erase(std::unique(cpts.begin(), cpts.end()), cpts.end());
   }
   st.candidate_points = cpts.size();

@@ -17,8 +17,6 @@ namespace detail {
 
 namespace {
 
-bool xy_less(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-
 std::vector<const Ring*> rings_of(const Polygon& p) {
   std::vector<const Ring*> r{&p.outer};
   for (const Ring& h : p.holes) r.push_back(&h);
@@ -31,7 +29,7 @@ void contact_segments(const Polygon& a, const Polygon& b, const Box2& box, std::
     if (std::max(p.x, q.x) < box.min.x || std::min(p.x, q.x) > box.max.x || std::max(p.y, q.y) < box.min.y ||
         std::min(p.y, q.y) > box.max.y)
       return;
-    out.push_back(xy_less(p, q) ? Segment2{p, q} : Segment2{q, p});
+    out.push_back(lex_less(p, q) ? Segment2{p, q} : Segment2{q, p});
   };
   for (const Ring* ra : rings_of(a))
     for (const Ring* rb : rings_of(b)) {
@@ -57,7 +55,7 @@ Region reference_core(const Polygon& sheet, const std::vector<Polygon>& obstacle
   contact_segments(sheet, m, box, segs);
   for (const Polygon& o : obstacles) contact_segments(o, m, box, segs);
   std::sort(segs.begin(), segs.end(), [](const Segment2& s, const Segment2& t) {
-    return xy_less(s.a, t.a) || (s.a == t.a && xy_less(s.b, t.b));
+    return lex_less(s.a, t.a) || (s.a == t.a && lex_less(s.b, t.b));
   });
   segs.erase(std::unique(segs.begin(), segs.end(),
                          [](const Segment2& s, const Segment2& t) { return s.a == t.a && s.b == t.b; }),

@@ -355,3 +355,71 @@ TEST_CASE("feasible: clearance pocket with a diagonal chamfer: the exact point i
     CHECK(r.dimension == 0);
   }
 }
+
+// Issue #14 "one filtered kernel": the pruning boxes are the kernel's outward-rounded boxes.
+namespace {
+Point2 scaled_pt(const Point2& v, const Rational& k) { return {v.x * k, v.y * k}; }
+Polygon scaled(const Polygon& p, const Rational& k) {
+  Polygon q = p;
+  for (Point2& v : q.outer) v = scaled_pt(v, k);
+  for (Ring& h : q.holes)
+    for (Point2& v : h) v = scaled_pt(v, k);
+  return q;
+}
+Region scaled(const Region& r, const Rational& k) {
+  Region q;
+  for (const Polygon& f : r.faces) q.faces.push_back(scaled(f, k));
+  for (const Segment2& e : r.edges) q.edges.push_back({scaled_pt(e.a, k), scaled_pt(e.b, k)});
+  for (const Point2& p : r.points) q.points.push_back(scaled_pt(p, k));
+  detail::finish_region(q);
+  return q;
+}
+Rational ten_to(int e) {
+  mpz_class z;
+  mpz_ui_pow_ui(z.get_mpz_t(), 10, e);
+  return Rational(z);
+}
+}  // namespace
+
+// The old boxes (double ± 1e-12·|d|) were NaN for |coordinates| ≥ 2^1024 (inf − inf), so every
+// box test failed and feasible_combine dropped every boundary segment (empty F; seen failing
+// before the fix). A 2-wide sheet and part: A = the segment x = 0, y ∈ [0, 8]; the obstacle
+// [0,2]×[4,6] has closure [−2,2]×[2,6], so F = {0}×([0,2] ∪ [6,8]) by hand; everything scaled by
+// k = 10^400 (a homothety). A and the NFP are scaled exactly and fed to feasible_combine directly:
+// nfp() and difference() go through CGAL, which crashes at such magnitudes (a separate limit).
+TEST_CASE("feasible_combine: coordinates beyond the double range (outward boxes)", "[feasible][kernel]") {
+  const Rational k = ten_to(400);
+  const Region a = ifp(rect(0, 0, 2, 10), kB);
+  REQUIRE(same_region(a, expected({}, {{P(0, 0), P(0, 8)}})));
+  const std::vector<Nfp> nfps = detail::relevant_nfps(a, {rect(0, 4, 2, 6)}, kB);
+  std::vector<Nfp> big;
+  for (const Nfp& n : nfps) {
+    Nfp m;
+    for (const Polygon& p : n.closure) m.closure.push_back(scaled(p, k));
+    for (const Segment2& e : n.crack_edges) m.crack_edges.push_back({scaled_pt(e.a, k), scaled_pt(e.b, k)});
+    for (const Point2& p : n.crack_points) m.crack_points.push_back(scaled_pt(p, k));
+    big.push_back(m);
+  }
+  Region got = detail::feasible_combine(scaled(a, k), big, true);
+  detail::finish_region(got);
+  const Region want = scaled(expected({}, {{P(0, 0), P(0, 2)}, {P(0, 6), P(0, 8)}}), k);
+  INFO("got: " << str(got));
+  CHECK(same_region(got, want));
+}
+
+// The slot and pocket cases above scaled by a tiny and a non-dyadic k: the whole path, fast and
+// reference, against the scaled hand answers.
+TEST_CASE("feasible: slot and pocket at tiny and non-dyadic scales", "[feasible][kernel]") {
+  for (const Rational& k : std::vector<Rational>{Rational(1) / ten_to(400), Rational(3, 7)}) {
+    INFO("k has " << to_string(k).size() << " characters");
+    auto sc = [&](std::vector<Polygon> ps) {
+      for (Polygon& p : ps) p = scaled(p, k);
+      return ps;
+    };
+    check(problem(scaled(rect(0, 0, 10, 10), k), sc({rect(0, 0, 4, 6), rect(6, 0, 10, 6)}), scaled(kB, k)),
+          scaled(expected({rect(0, 6, 8, 8)}, {{P(4, 0), P(4, 6)}}), k), scaled_pt(P(4, 0), k), 1);
+    check(problem(scaled(rect(0, 0, 10, 10), k), sc({rect(0, 0, 4, 4), rect(6, 0, 10, 4), rect(4, 2, 6, 4)}),
+                  scaled(kB, k)),
+          scaled(expected({rect(0, 4, 8, 8)}, {}, {P(4, 0)}), k), scaled_pt(P(4, 0), k), 0);
+  }
+}

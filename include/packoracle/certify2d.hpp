@@ -305,8 +305,4 @@ TrigEnclosure trig_enclosure(const Rational& deg, int bits);
 // |exact − claimed| ≤ ½·10^(−d), d = number of decimals written (exponent taken into account).
 bool agrees_to_digits_given(const Rational& exact, const std::string& claimed_text, int* digits = nullptr);
 
-// A point strictly inside a validated polygon, constructed exactly (no iteration): the midpoint of
-// the first interval of the scan line between the two lowest vertex y's (docs/certify2d.md §2.4).
-Point2 interior_point_of(const Polygon& p);
-
 }  // namespace packoracle::certify

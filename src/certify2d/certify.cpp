@@ -51,29 +51,20 @@ std::vector<Rational> crossings(const Polygon& p, const Rational& y0) {
 
 // The candidate interior points: on the middle line of each slab between consecutive vertex
 // y's, the midpoint of each interval (x_{2m}, x_{2m+1}) — strictly inside by the even-odd rule.
-// Exact, no iteration cap (issue #14 item 7). `first_only`: the first candidate only.
-std::vector<Point2> interior_candidates(const Polygon& p, bool first_only) {
+// Exact, no iteration cap (issue #14 item 7). The first one is packoracle::interior_point(p).
+std::vector<Point2> interior_candidates(const Polygon& p) {
   const std::vector<Rational> ys = vertex_ys(p);
   std::vector<Point2> out;
   for (size_t k = 0; k + 1 < ys.size(); ++k) {
     const Rational y0 = (ys[k] + ys[k + 1]) / 2;
     const std::vector<Rational> xs = crossings(p, y0);
-    if (xs.size() % 2 != 0) throw Error(ErrorCode::internal, "interior_point_of: odd number of crossings");
-    for (size_t m = 0; m + 1 < xs.size(); m += 2) {
-      out.push_back({(xs[m] + xs[m + 1]) / 2, y0});
-      if (first_only) return out;
-    }
+    if (xs.size() % 2 != 0) throw Error(ErrorCode::internal, "interior_candidates: odd number of crossings");
+    for (size_t m = 0; m + 1 < xs.size(); m += 2) out.push_back({(xs[m] + xs[m + 1]) / 2, y0});
   }
   return out;
 }
 
 }  // namespace
-
-Point2 interior_point_of(const Polygon& p) {
-  const std::vector<Point2> c = interior_candidates(p, true);
-  if (c.empty()) throw Error(ErrorCode::internal, "interior_point_of: polygon without area");
-  return c[0];
-}
 
 namespace {
 
@@ -94,11 +85,11 @@ Rational boundary_distance2(const Point2& w, const Polygon& p) {
 Point2 deepest_interior_point(const Polygon& p) {
   std::optional<Point2> best;
   Rational best_d2 = -1;
-  for (const Point2& c : interior_candidates(p, false)) {
+  for (const Point2& c : interior_candidates(p)) {
     const Rational d2 = boundary_distance2(c, p);
     if (d2 > best_d2) best_d2 = d2, best = c;
   }
-  if (!best) throw Error(ErrorCode::internal, "interior_point_of: polygon without area");
+  if (!best) throw Error(ErrorCode::internal, "deepest_interior_point: polygon without area");
   return *best;
 }
 
@@ -221,8 +212,6 @@ void verify_inside_both(const Point2& w, const Polygon& a, const Polygon& b, con
     throw Error(ErrorCode::internal, std::string("certify: ") + what + " witness is not interior to both");
 }
 
-FBox grow(const FBox& b, double g) { return {b.x0 - g, b.y0 - g, b.x1 + g, b.y1 + g}; }
-double up(const Rational& r) { return std::nextafter(std::nextafter(r.get_d(), INFINITY), INFINITY) * (1 + 1e-12) + 1e-300; }
 
 struct Container2 {
   const Container* c;
@@ -306,7 +295,7 @@ void place_items(Run& run) {
     }
     if (!P[i].ps.exact) P[i].slack = boundary_band_area(P[i].ps.polygon, P[i].ps.radius);
     P[i].f = detail::make_fpoly(P[i].ps.polygon);
-    P[i].box = grow(P[i].f.box, P[i].ps.exact ? 0.0 : up(P[i].ps.radius));
+    P[i].box = fk::grow(P[i].f.box, fk::upper(P[i].ps.radius));  // outward (issue #14)
     rep.figure.placed.push_back(P[i].ps.polygon);
     rep.figure.placed_container.push_back(pl.container);
   }
@@ -401,7 +390,7 @@ Inside check_containment(Run& run, size_t i) {
     out_area += a;
     if (a > best_area) best_area = a, best = &q;
   }
-  if (best) w = exact ? interior_point_of(*best) : deepest_interior_point(*best);
+  if (best) w = exact ? interior_point(*best) : deepest_interior_point(*best);
   bool decided = inside == Inside::no;
   if (!exact && w && locate(*w, c.outer) == Location::outside && boundary_distance2(*w, A) > r * r)
     decided = true;  // the witness stays interior to the item for every rotation in the enclosure
@@ -435,7 +424,7 @@ bool check_holes(Run& run, size_t i) {
   const bool exact = Pi.ps.exact;
   bool clean = true;
   for (size_t h = 0; h < c.holes.size(); ++h) {
-    if (!detail::boxes_meet(Pi.box, c.f_holes[h].box)) continue;
+    if (!fk::meet(Pi.box, c.f_holes[h].box)) continue;
     const Polygon& H = c.holes[h];
     bool overlap = false, decided = true;
     std::optional<Point2> w;
@@ -488,7 +477,7 @@ bool check_zones(Run& run, size_t i) {
     const Placement& pl = L.placements[i];
     std::optional<long> q = pl.placed ? std::nullopt : L.items[pl.item].min_quality;
     if (q && Z.quality >= *q) continue;
-    if (!detail::boxes_meet(Pi.box, c.f_zones[z].box)) continue;
+    if (!fk::meet(Pi.box, c.f_zones[z].box)) continue;
     std::optional<Point2> w;
     bool overlap = false, decided = true;
     if (exact) {
@@ -566,7 +555,7 @@ void check_items(Run& run) {
 std::vector<std::pair<size_t, size_t>> candidate_pairs(const Run& run) {
   const std::vector<Placed>& P = run.P;
   const size_t n = P.size();
-  const double sgrow = run.opt.spacing > 0 ? up(run.opt.spacing) : 0.0;
+  const double sgrow = fk::upper(run.opt.spacing);  // pairs within the spacing are candidates
   std::vector<size_t> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
@@ -575,10 +564,11 @@ std::vector<std::pair<size_t, size_t>> candidate_pairs(const Run& run) {
   std::vector<std::pair<size_t, size_t>> cand;
   for (size_t oi = 0; oi < n; ++oi) {
     const size_t i = order[oi];
-    for (size_t oj = oi + 1; oj < n && P[order[oj]].box.x0 <= P[i].box.x1 + sgrow; ++oj) {
+    const FBox gi = fk::grow(P[i].box, sgrow);
+    for (size_t oj = oi + 1; oj < n && P[order[oj]].box.x0 <= gi.x1; ++oj) {
       const size_t j = order[oj];
       if (run.L.placements[i].container != run.L.placements[j].container) continue;
-      if (!detail::boxes_meet(P[i].box, P[j].box, sgrow)) continue;
+      if (!fk::meet(gi, P[j].box)) continue;
       cand.push_back({std::min(i, j), std::max(i, j)});
     }
   }
@@ -616,7 +606,7 @@ void check_pair(Run& run, size_t i, size_t j) {
   std::optional<Point2> w;
   std::optional<Rational> c2;  // exact clearance² (midpoint polygons when enclosed)
   if (exact) {
-    const bool boxes_touch_only = !detail::boxes_meet(P[i].box, P[j].box);  // within spacing only
+    const bool boxes_touch_only = !fk::meet(P[i].box, P[j].box);  // within spacing only
     if (!boxes_touch_only) {
       PairResult pr = exact_pair(A, P[i].f, B, P[j].f);
       overlap = pr.overlap, meet = pr.meet, w = pr.witness;

@@ -21,10 +21,6 @@ struct FPoly {
 
 FPoly make_fpoly(const Polygon& p);
 
-inline bool boxes_meet(const FBox& a, const FBox& b, double grow = 0) {
-  return a.x0 <= b.x1 + grow && b.x0 <= a.x1 + grow && a.y0 <= b.y1 + grow && b.y0 <= a.y1 + grow;
-}
-
 enum class BoundaryRelation {
   disjoint,   // certain: no edge of A meets an edge of B (closed segments)
   crossing,   // certain: two edges cross transversally at a point interior to both

@@ -106,6 +106,16 @@ inline FBox box(const FPoint& p) {
   return {detail::lo(p.x, p.ex), detail::lo(p.y, p.ey), detail::hi(p.x, p.ex), detail::hi(p.y, p.ey)};
 }
 inline FBox box(const FPoint& a, const FPoint& b) { return join(box(a), box(b)); }
+// b grown by g ≥ 0 on every side, outward-rounded (g a double ≥ the exact amount, e.g. from upper()).
+inline FBox grow(const FBox& b, double g) {
+  if (g == 0) return b;
+  return {detail::step_down(b.x0 - g), detail::step_down(b.y0 - g), detail::step_up(b.x1 + g), detail::step_up(b.y1 + g)};
+}
+// A double ≥ v (+inf when v is outside the filter's range).
+inline double upper(const Rational& v) {
+  const FNum f = approx(v);
+  return detail::hi(f.x, f.e);
+}
 
 // Images of p + t and of (a + b)/2 from the images of p, t, a, b (§5).
 inline FPoint translate(const FPoint& p, const FPoint& t) {

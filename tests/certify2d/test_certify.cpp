@@ -402,13 +402,13 @@ TEST_CASE("exact interior points: needles and slivers down to area 1e-700", "[ce
     std::string eps = "1e-" + std::to_string(k);
     // a needle: all three edges have length >= 10, the width is ~eps
     const Polygon needle = make_polygon({{Q("0"), Q("0")}, {Q("10"), Q("0")}, {Q("20"), Q(eps.c_str())}}, {});
-    CHECK(locate(interior_point_of(needle), needle) == Location::inside);
+    CHECK(locate(interior_point(needle), needle) == Location::inside);
     // a sliver quadrilateral with a hole-free thin wedge, and a frame with a thin hole gap
     const Polygon wedge = make_polygon({{Q("0"), Q("0")}, {Q("1"), Q(eps.c_str())}, {Q("2"), Q("0")}, {Q("1"), Q("1")}}, {});
-    CHECK(locate(interior_point_of(wedge), wedge) == Location::inside);
+    CHECK(locate(interior_point(wedge), wedge) == Location::inside);
     const Polygon frame = make_polygon({{Q("0"), Q("0")}, {Q("4"), Q("0")}, {Q("4"), Q("4")}, {Q("0"), Q("4")}},
                                        {{{Q("1"), Q(eps.c_str())}, {Q("1"), Q("3")}, {Q("3"), Q("3")}, {Q("3"), Q(eps.c_str())}}});
-    CHECK(locate(interior_point_of(frame), frame) == Location::inside);
+    CHECK(locate(interior_point(frame), frame) == Location::inside);
   }
   // end to end (fixture needle_outside.json; exit 70 before): a needle of area 5e-700 entirely
   // outside the strip; area_outside is the needle's area, 10·1e-700/2, by hand

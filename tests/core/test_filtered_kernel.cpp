@@ -207,3 +207,25 @@ TEST_CASE("filtered kernel answers on easy inputs (it is not a filter that never
     CHECK(answered >= (f == 1 ? n / 2 : n * 95 / 100));
   }
 }
+
+// Issue #14 (certify.cpp grow()): broad-phase boxes grown by a radius r or a spacing σ were
+// [x0 − g, x1 + g] rounded to nearest, which can land inside the exact box ± r (and g came from
+// r.get_d()·(1 + 1e-12) + 1e-300, an epsilon). fk::grow rounds outward, fk::upper(r) ≥ r.
+TEST_CASE("filtered kernel: grown boxes contain the exact box ± the exact amount", "[filtered_kernel]") {
+  // the old formula: fl(1e16 − 0.9) = 1e16 (ulp 2 there), above the exact 1e16 − 9/10
+  const double x = 1e16;
+  const Rational r = test::Q("0.9");
+  CHECK(Rational(x - r.get_d()) > Rational(x) - r);
+  for (const Rational& v : std::vector<Rational>{Rational(x), Rational(1, 3), pow2(-1074), Rational(-pow10(-300)), pow10(300), Rational(-pow2(470))})
+    for (const Rational& g : std::vector<Rational>{r, Rational(1, 3), pow2(-1074), pow10(-700), pow2(-53), pow10(400), Rational(0)}) {
+      const fk::FBox b = fk::grow(fk::box(Point2{v, v}), fk::upper(g));
+      CHECK(in_box(b, Point2{v - g, v - g}));
+      CHECK(in_box(b, Point2{v + g, v + g}));
+    }
+  CHECK(fk::upper(Rational(0)) == 0);
+  CHECK(std::isinf(fk::upper(pow10(400))));
+  CHECK(fk::upper(pow10(-700)) > 0);
+  CHECK(Rational(fk::upper(Rational(1, 3))) >= Rational(1, 3));
+  const fk::FBox same = fk::box(Point2{Rational(1, 3), Rational(2)});
+  CHECK(fk::grow(same, 0).x0 == same.x0);  // exact items: no growth
+}

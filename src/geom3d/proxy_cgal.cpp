@@ -2,36 +2,24 @@
 // no Boolean result mesh), exact convex hulls (CGAL::convex_hull_3 with Epeck), exact
 // signed-tetrahedra volumes; mesh_union / mesh_difference / mesh_intersection for library users. Convexity test: a valid
 // solid P is convex iff vol(conv P) = vol(P) (P ⊆ conv P, both closures of their interiors).
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Exact_rational.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
 #include <map>
 
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/proxy_check.hpp"
+#include "src/geom3d/cgal_convert3.hpp"
 #include "src/pack3d/solid_ops.hpp"
 
 namespace packoracle {
 namespace {
 
-using K = CGAL::Exact_predicates_exact_constructions_kernel;
-using SM = CGAL::Surface_mesh<K::Point_3>;
+using cgal3::K;
+using cgal3::SM;
+using cgal3::to_cgal;
+using cgal3::to_sm;
 namespace PMP = CGAL::Polygon_mesh_processing;
-static_assert(std::is_same<CGAL::Exact_rational, mpq_class>::value, "CGAL must use GMPXX");
-
-SM to_sm(const Mesh& m) {
-  SM sm;
-  std::vector<SM::Vertex_index> vs;
-  vs.reserve(m.vertices.size());
-  for (const Point3& p : m.vertices) vs.push_back(sm.add_vertex(K::Point_3(K::FT(p.x), K::FT(p.y), K::FT(p.z))));
-  for (const auto& f : m.faces)
-    if (sm.add_face(vs[f[0]], vs[f[1]], vs[f[2]]) == SM::null_face())
-      throw Error(ErrorCode::mesh_non_manifold, "face cannot be added to a halfedge mesh (non-manifold)");
-  return sm;
-}
 
 Mesh from_sm(const SM& sm) {
   Mesh m;
@@ -80,7 +68,7 @@ Mesh convex_hull(const Mesh& m) {
   for (const auto& f : m.faces)
     for (auto v : f) used[v] = 1;
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
-    if (used[i]) pts.emplace_back(K::FT(m.vertices[i].x), K::FT(m.vertices[i].y), K::FT(m.vertices[i].z));
+    if (used[i]) pts.push_back(to_cgal(m.vertices[i]));
   SM hull;
   CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
   return from_sm(hull);

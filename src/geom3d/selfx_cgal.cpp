@@ -7,20 +7,18 @@
 //   1 shared (v; t1 = vab, t2 = vcd): intersecting iff segment cd meets t1 or segment ab meets t2;
 //   0 shared: intersecting iff the closed triangles meet (touching counts).
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Exact_rational.h>
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 
 #include "packoracle/mesh_check.hpp"
+#include "src/geom3d/cgal_convert3.hpp"
 
 namespace packoracle {
 
 namespace {
-using K = CGAL::Exact_predicates_exact_constructions_kernel;
-using P3 = K::Point_3;
-static_assert(std::is_same<CGAL::Exact_rational, mpq_class>::value, "CGAL must use GMPXX");
+using cgal3::K;
+using cgal3::P3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
 
 bool repeated(const std::array<std::uint32_t, 3>& f) { return f[0] == f[1] || f[1] == f[2] || f[0] == f[2]; }
@@ -33,7 +31,7 @@ std::vector<std::pair<long, long>> self_intersecting_pairs(const Mesh& m) {
   std::vector<std::array<double, 6>> iv(nv);  // enclosing intervals of the exact coordinates
   for (std::size_t i = 0; i < nv; ++i) {
     const Point3& p = m.vertices[i];
-    pts.emplace_back(K::FT(p.x), K::FT(p.y), K::FT(p.z));
+    pts.push_back(cgal3::to_cgal(p));
     const auto x = CGAL::to_interval(p.x), y = CGAL::to_interval(p.y), z = CGAL::to_interval(p.z);
     iv[i] = {x.first, y.first, z.first, x.second, y.second, z.second};
   }

@@ -1,43 +1,30 @@
 // The only CGAL TU of src/pack3d (issue #4): exact point-in-solid, surface intersection and the
 // exact volume + witness of A ∩ B by corefinement over Epeck (FT = mpq_class with GMPXX).
 // docs/certify3d.md §pairs explains why the patch classification below gives vol(A ∩ B) exactly.
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <array>
 #include <vector>
 
 #include "packoracle/error.hpp"
+#include "src/geom3d/cgal_convert3.hpp"
 #include "src/pack3d/solid_ops.hpp"
 
 namespace packoracle::detail3d {
 namespace {
 
-using K = CGAL::Epeck;
-using P3 = K::Point_3;
-using SM = CGAL::Surface_mesh<P3>;
+using cgal3::K;
+using cgal3::P3;
+using cgal3::SM;
+using cgal3::to_cgal;
+using cgal3::to_sm;
 using VI = SM::Vertex_index;
 using FI = SM::Face_index;
 using EI = SM::Edge_index;
 namespace PMP = CGAL::Polygon_mesh_processing;
 using Side = CGAL::Side_of_triangle_mesh<SM, K>;
-
-P3 to_cgal(const Point3& p) { return P3(K::FT(p.x), K::FT(p.y), K::FT(p.z)); }
-
-SM to_sm(const Mesh& m) {
-  SM sm;
-  std::vector<VI> vs;
-  vs.reserve(m.vertices.size());
-  for (const Point3& p : m.vertices) vs.push_back(sm.add_vertex(to_cgal(p)));
-  for (const auto& f : m.faces) {
-    if (sm.add_face(vs[f[0]], vs[f[1]], vs[f[2]]) == SM::null_face())
-      throw Error(ErrorCode::mesh_non_manifold, "mesh cannot be represented as a halfedge surface");
-  }
-  return sm;
-}
 
 using Exact3 = std::array<Rational, 3>;
 

@@ -89,6 +89,24 @@ expect_output_contains '"kind": "outside_container"'
 # no point provably inside the true item exists: undecided (exit 70 before)
 expect_exit 4 certify "$CF/rotated_needle_outside.json"
 expect_output_contains '"check": "containment"'
+# issue #14 item 7, CLI regressions for the exact witnesses (the former nudge gave up after 2000
+# halvings, 2^-2000 ~ 1e-602, wider than these 1e-700 slivers: exit 70 "... witness not found").
+# Two exact needles of area 5e-700 shifted by (1, 0): overlap area 81·1e-700/20 by hand
+# (height h(x−1)/20 − max(0, h(x−10)/10) integrated over x in [1, 19]).
+expect_exit 1 certify "$CF/sliver_overlap.json"
+expect_output_contains '"kind": "overlap"'
+expect_output_contains "\"area\": \"81/2$(printf '0%.0s' $(seq 1 701))\""
+# the same needle twice, both rotated 30°: thinner than the rotation band, so undecided (never 70)
+expect_exit 4 certify "$CF/rotated_sliver_overlap.json"
+expect_output_contains '"check": "overlap"'
+# reported bug: a 30°-rotated needle (translation (1,2)) inside an exact 100×100 plate gave exit 70
+# "interiors_overlap: boundary witness not found"; the truth is an overlap, undecided is allowed
+expect_exit 4 certify "$CF/rotated_needle_on_plate.json"
+expect_output_contains '"check": "overlap"'
+expect_output_contains '"item_ids": [
+        "plate",
+        "needle"
+      ]'
 # issue #14: --emit-smt refuses what it cannot encode (usage error, exit 2)
 SMT_OUT=$(mktemp /tmp/packoracle_cert_XXXXXX.smt2)
 expect_exit 2 certify "$CF/own_feasible.json" --emit-smt "$SMT_OUT" --spacing 1/2

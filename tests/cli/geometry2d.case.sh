@@ -164,4 +164,18 @@ expect_exit 0 feasible "$C2/pocket_problem.json" --svg - -o "$TMP2D/f.json"
 expect_output_contains '<svg '
 expect_exit 2 feasible
 
+# issue #14 item 7: needle holes and obstacles of width 1e-700. contains(S, B+p) takes an interior
+# point of every hole of S; the former nudge gave up after 2000 halvings (2^-2000 ~ 1e-602), so the
+# IFP's vertex check and the feasible set's membership tests would end in exit 70.
+# IFP hole by hand: the needle hole (40,0),(50,0),(60,h) ⊕ [−1,0]² = (39,−1),(39,0),(59,h),(60,h),(60,h−1),(50,−1).
+expect_exit 0 ifp "$C2/needle_hole_sheet.json" "$C2/unit_square.json"
+expect_compact_contains '"outer":[["0","-10"],["99","-10"],["99","99"],["0","99"]],"holes":[[["39","-1"],["39","0"],["59","1/1'
+expect_exit 0 ifp "$C2/needle_hole_sheet.json" "$C2/needle.json"
+expect_exit 0 feasible "$C2/needle_problem.json"
+expect_compact_contains '"bottom_left":["0","-10"]'
+expect_compact_contains '"dimension":2,"exact":true'
+# guards (no hole, no cap on these paths): NFPs of needles
+expect_exit 0 nfp "$C2/needle.json" "$C2/needle.json"
+expect_exit 0 nfp "$C2/unit_square.json" "$C2/needle.json"
+
 rm -rf "$TMP2D"

@@ -52,8 +52,9 @@ bool overlaps_any(const std::vector<Polygon>& fixed, const Polygon& moving, cons
 // on a segment, and sorts both canonically (so two crack descriptions can be compared with ==).
 void normalize_cracks(std::vector<Segment2>& edges, std::vector<Point2>& points);
 
-// Removes consecutive collinear vertices of a ring (the point set is unchanged).
-void drop_collinear(Ring& r);
+// Removes consecutive collinear vertices of the rings of p (the point set is unchanged); a vertex
+// occurring more than once in p (a pinch of CGAL's relatively simple rings) is kept.
+void drop_collinear(Polygon& p);
 
 // ---- ifp.cpp -------------------------------------------------------------------------------------
 // The generic complement construction of ifp() (no rectangle fast path), exposed for the tests.

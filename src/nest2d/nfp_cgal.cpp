@@ -22,31 +22,41 @@ using cgal::PolygonWithHoles;
 Polygon closure_part(const PolygonWithHoles& p) {
   if (p.is_unbounded()) throw Error(ErrorCode::internal, "minkowski_closure: unbounded result");
   Polygon out = cgal::from_cgal(p);
-  drop_collinear(out.outer);
-  for (Ring& h : out.holes) drop_collinear(h);
+  drop_collinear(out);
   return out;
 }
 void drop_collinear_all(std::vector<Polygon>& ps) {
-  for (Polygon& p : ps) {
-    drop_collinear(p.outer);
-    for (Ring& h : p.holes) drop_collinear(h);
-  }
+  for (Polygon& p : ps) drop_collinear(p);
 }
 }  // namespace
 
-void drop_collinear(Ring& r) {
-  bool changed = true;
-  while (changed && r.size() > 3) {
-    changed = false;
-    for (size_t i = 0; i < r.size() && r.size() > 3; ++i) {
-      const size_t n = r.size();
-      if (orientation(r[(i + n - 1) % n], r[i], r[(i + 1) % n]) == 0) {
-        r.erase(r.begin() + static_cast<long>(i));
-        changed = true;
-        --i;
+void drop_collinear(Polygon& p) {
+  // a pinch vertex (CGAL's relatively simple rings: a ring passing twice through it, or a hole
+  // touching the outer ring there) may look straight on one pass; dropping it would leave a vertex
+  // on an edge of its own polygon (an invalid ring)
+  std::vector<Point2> all = p.outer;
+  for (const Ring& h : p.holes) all.insert(all.end(), h.begin(), h.end());
+  std::sort(all.begin(), all.end(), lex_less);
+  std::vector<Point2> pinches;
+  for (size_t i = 0; i + 1 < all.size(); ++i)
+    if (all[i] == all[i + 1] && (pinches.empty() || pinches.back() != all[i])) pinches.push_back(all[i]);
+  auto drop = [&](Ring& r) {
+    bool changed = true;
+    while (changed && r.size() > 3) {
+      changed = false;
+      for (size_t i = 0; i < r.size() && r.size() > 3; ++i) {
+        const size_t n = r.size();
+        if (orientation(r[(i + n - 1) % n], r[i], r[(i + 1) % n]) == 0 &&
+            !std::binary_search(pinches.begin(), pinches.end(), r[i], lex_less)) {
+          r.erase(r.begin() + static_cast<long>(i));
+          changed = true;
+          --i;
+        }
       }
     }
-  }
+  };
+  drop(p.outer);
+  for (Ring& h : p.holes) drop(h);
 }
 
 std::vector<Polygon> minkowski_closure(const std::vector<Polygon>& fixed, const Polygon& m) {

@@ -308,3 +308,34 @@ TEST_CASE("ifp_hull on the input that crashed classify_arrangement", "[ifp]") {
   CHECK(in_h > 0);
   CHECK(same_region(h, detail::ifp_hull_reference(s, b)));
 }
+
+// Regression (issue #14, fresh seed 4263314934, shrunk): CGAL returns the hull IFP's face as one
+// relatively simple ring through the pinch (-2,-3/2) twice; drop_collinear removed the straight
+// pass of it, leaving a vertex inside an edge of its own ring (an invalid face that the Booleans
+// then misread). Oracles: the arrangement reference, and ring validity checked directly (no vertex
+// of a face in the relative interior of an edge of that face).
+TEST_CASE("ifp_hull keeps a pinch vertex of a face that is straight on one pass", "[ifp][degenerate]") {
+  const Polygon s = poly({P(-2, -3), P(-3, -3), P(-3, -2), P(-4, -3), P(-6, 0), P(-6, -2), P(-6, -4), P(-3, -5), P(-2, -5)},
+                         {{P("-4", "-4.25"), P("-4.25", "-4"), P("-4", "-3.75"), P("-3.75", "-4")}});
+  const Polygon b = poly({P("-1.5", "-2"), P("-1", "-1.5"), P("-1.5", "-1.5"), P("-2", "-1.5"), P("-2.5", "-1"),
+                          P("-2.5", "-1.5"), P("-3", "-1.5"), P("-2.5", "-2"), P("-3", "-2.5"), P("-2.5", "-2.5"),
+                          P("-2.5", "-3"), P("-2", "-2.5"), P("-1.5", "-3"), P("-1.5", "-2.5"), P("-1", "-2.5")},
+                         {{P("-2", "-2.125"), P("-2.125", "-2"), P("-2", "-1.875"), P("-1.875", "-2")}});
+  const Region h = ifp_hull(s, b);
+  for (const Polygon& f : h.faces) {
+    std::vector<const Ring*> rings{&f.outer};
+    for (const Ring& g : f.holes) rings.push_back(&g);
+    for (const Ring* g : rings)
+      for (size_t i = 0; i < g->size(); ++i) {
+        const Point2 &a = (*g)[i], &c = (*g)[(i + 1) % g->size()];
+        for (const Ring* w : rings)
+          for (const Point2& v : *w) {
+            INFO("vertex (" << to_string(v.x) << ", " << to_string(v.y) << ")");
+            CHECK_FALSE((v != a && v != c && orientation(a, c, v) == 0 && std::min(a.x, c.x) <= v.x &&
+                         v.x <= std::max(a.x, c.x) && std::min(a.y, c.y) <= v.y && v.y <= std::max(a.y, c.y)));
+          }
+      }
+  }
+  CHECK(contains_point(h, P("-2", "-1.5")));
+  CHECK(same_region(h, detail::ifp_hull_reference(s, b)));
+}

@@ -64,15 +64,13 @@ std::vector<Polygon> minkowski_closure(const std::vector<Polygon>& fixed, const 
   std::vector<PolygonWithHoles> sums;
   sums.reserve(fixed.size());
   for (const Polygon& f : fixed) sums.push_back(CGAL::minkowski_sum_2(cgal::to_cgal(f), cm));
-  std::vector<PolygonWithHoles> joined;
-  if (sums.size() == 1) {
-    joined = std::move(sums);
-  } else if (!sums.empty()) {
-    CGAL::join(sums.begin(), sums.end(), std::back_inserter(joined));
-  }
-  std::vector<Polygon> out;
-  for (const PolygonWithHoles& p : joined) out.push_back(closure_part(p));
-  return out;
+  if (sums.size() == 1) return {closure_part(sums[0])};
+  // booleans.hpp's union (Polygon_set_2 on segments): CGAL::join over a range goes through
+  // polylines and crashed on two valid sums (one with touching holes; fresh seed 3888989406)
+  std::vector<Polygon> parts;
+  parts.reserve(sums.size());
+  for (const PolygonWithHoles& p : sums) parts.push_back(cgal::from_cgal(p));
+  return union_closure(parts);
 }
 
 // The regularized Booleans are booleans.hpp's (one copy, issue #14); only the collinear clean-up

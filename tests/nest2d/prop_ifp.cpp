@@ -63,6 +63,7 @@ TEST_CASE("ifp: p in the IFP iff B+p is contained in S", "[property][ifp]") {
     const Polygon b = *gen_polygon(2);
     RC_TAG(s.holes.empty() ? "S without hole" : "S with hole");
     RC_TAG(b.holes.empty() ? "B without hole" : "B with hole");
+    if (std::getenv("PACKORACLE_DEBUG_IFP")) std::cerr << "S=" << describe(s) << " B=" << describe(b) << std::endl;
     const Region r = ifp(s, b);
     RC_TAG(r.empty() ? "empty" : !r.edges.empty() || !r.points.empty() ? "lower-dimensional parts" : "faces only");
     std::vector<Point2> ps = probes(r);

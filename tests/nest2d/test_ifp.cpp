@@ -339,3 +339,33 @@ TEST_CASE("ifp_hull keeps a pinch vertex of a face that is straight on one pass"
   CHECK(contains_point(h, P("-2", "-1.5")));
   CHECK(same_region(h, detail::ifp_hull_reference(s, b)));
 }
+
+// Regressions (issue #14, fresh seeds 3888989406 and 4222776219): the NFP of the sheet's complement
+// joined its two Minkowski sums with CGAL::join over a range (polyline traits), which segfaulted on
+// the first input and lost part of the closure on the second (ifp threw "internal: vertex (-4, -6)
+// of the result does not place the part inside the sheet"). Both sums are valid polygons; the join
+// is now booleans.hpp's union. Oracle: contains(S, B+t) on a 1/8 grid covering the translations.
+TEST_CASE("ifp of a sheet with a hole and a part with a hole: the complement's sums join exactly", "[ifp]") {
+  const Ring diamond{P("-2", "-2.25"), P("-2.25", "-2"), P("-2", "-1.75"), P("-1.75", "-2")};  // S's hole
+  {  // seed 3888989406 (segfault)
+    const Polygon s = poly({P(-1, -2), P(2, 0), P(0, 0), P(0, 2), P(-2, 0), P(-3, 0), P(-3, -1), P(-4, -1), P(-3, -2),
+                            P(-4, -3), P(-4, -4), P(-4, -6), P(-2, -4), P(0, -6), P(-1, -3), P(2, -4)},
+                           {diamond});
+    const Polygon b = poly({P("-1.5", "-2"), P("-1", "-1.5"), P("-1.5", "-1.5"), P("-1.5", "-1"), P("-2", "-1.5"),
+                            P("-2.5", "-1"), P("-2.5", "-1.5"), P("-3", "-1.5"), P("-2.5", "-2"), P("-3", "-2.5"),
+                            P("-2.5", "-2.5"), P("-2.5", "-3"), P("-2", "-2.5"), P("-1.5", "-3"), P("-1.5", "-2.5"),
+                            P("-1", "-2.5")},
+                           {{P("-2", "-2.125"), P("-2.125", "-2"), P("-2", "-1.875"), P("-1.875", "-2")}});
+    const Region r = ifp(s, b);
+    CHECK(grid_check(r, s, b, -3, 3, 8) > 0);
+  }
+  {  // seed 4222776219 (wrong closure)
+    const Polygon s = poly({P(-2, -4), P(0, -2), P(-6, 0), P(-5, -4), P(-6, -6), P(-5, -6), P(-2, -8), P(0, -6)},
+                           {{P("-4", "-4.25"), P("-4.25", "-4"), P("-4", "-3.75"), P("-3.75", "-4")}});
+    const Polygon b = poly({P(0, -1), P("-1.5", "-1.5"), P(-3, -1), P(-3, -2), P("-3", "-2.5"), P("-2", "-2.5"),
+                            P("-1.5", "-3"), P("-1.5", "-2.5")},
+                           {{P("-2", "-2.125"), P("-2.125", "-2"), P("-2", "-1.875"), P("-1.875", "-2")}});
+    const Region r = ifp(s, b);
+    CHECK(grid_check(r, s, b, -6, 2, 8) > 0);
+  }
+}

@@ -28,8 +28,9 @@ function(packoracle_tests layer)
   add_test(NAME ${layer}.properties COMMAND ${exe} "[property]")
   set_tests_properties(${layer}.properties PROPERTIES ENVIRONMENT "${PACKORACLE_RC_PARAMS}")
   add_test(NAME ${layer}.corpus COMMAND ${exe} "[corpus]")
+  # .ci/run draws PACKORACLE_FRESH_SEED and prints it before the tests, so every CI log names it.
   add_test(NAME ${layer}.properties_fresh COMMAND /bin/sh -c
-    "RC_PARAMS=\"seed=$(od -An -N4 -tu4 /dev/urandom | tr -d ' ') max_success=200 verbose_progress=0\" exec \"$0\" '[property]'"
+    "RC_PARAMS=\"seed=\${PACKORACLE_FRESH_SEED:-$(od -An -N4 -tu4 /dev/urandom | tr -d ' ')} max_success=200 verbose_progress=0\" exec \"$0\" '[property]'"
     $<TARGET_FILE:${exe}>)
   set_tests_properties(${layer}.unit ${layer}.properties ${layer}.corpus ${layer}.properties_fresh
                        PROPERTIES SKIP_RETURN_CODE 77)

@@ -13,6 +13,7 @@
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
 #include "src/certify2d/filter.hpp"
+#include "src/geom2d/internal.hpp"
 
 namespace packoracle::certify {
 
@@ -22,51 +23,20 @@ using detail::FPoly;
 
 namespace {
 
-// Sorted distinct vertex y-coordinates over all rings.
-std::vector<Rational> vertex_ys(const Polygon& p) {
-  std::vector<Rational> ys;
-  for (const Point2& v : p.outer) ys.push_back(v.y);
-  for (const Ring& h : p.holes)
-    for (const Point2& v : h) ys.push_back(v.y);
-  std::sort(ys.begin(), ys.end());
-  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
-  return ys;
-}
-
-// Sorted x of the crossings of the line y = y0 with every edge (all rings); y0 is no vertex y, so
-// every crossing is transversal and, the rings being simple and disjoint, the x's are distinct.
-std::vector<Rational> crossings(const Polygon& p, const Rational& y0) {
-  std::vector<Rational> xs;
-  auto ring = [&](const Ring& r) {
-    for (size_t i = 0; i < r.size(); ++i) {
-      const Point2 &a = r[i], &b = r[(i + 1) % r.size()];
-      if ((a.y < y0) != (b.y < y0)) xs.push_back(a.x + (b.x - a.x) * (y0 - a.y) / (b.y - a.y));
-    }
-  };
-  ring(p.outer);
-  for (const Ring& h : p.holes) ring(h);
-  std::sort(xs.begin(), xs.end());
-  return xs;
-}
-
 // The candidate interior points: on the middle line of each slab between consecutive vertex
 // y's, the midpoint of each interval (x_{2m}, x_{2m+1}) — strictly inside by the even-odd rule.
 // Exact, no iteration cap (issue #14 item 7). The first one is packoracle::interior_point(p).
 std::vector<Point2> interior_candidates(const Polygon& p) {
-  const std::vector<Rational> ys = vertex_ys(p);
+  const std::vector<Rational> ys = packoracle::detail::vertex_ys(p);
   std::vector<Point2> out;
   for (size_t k = 0; k + 1 < ys.size(); ++k) {
     const Rational y0 = (ys[k] + ys[k + 1]) / 2;
-    const std::vector<Rational> xs = crossings(p, y0);
+    const std::vector<Rational> xs = packoracle::detail::crossings_at(p, y0);
     if (xs.size() % 2 != 0) throw Error(ErrorCode::internal, "interior_candidates: odd number of crossings");
     for (size_t m = 0; m + 1 < xs.size(); m += 2) out.push_back({(xs[m] + xs[m + 1]) / 2, y0});
   }
   return out;
 }
-
-}  // namespace
-
-namespace {
 
 Rational boundary_distance2(const Point2& w, const Polygon& p) {
   std::optional<Rational> best;

@@ -92,9 +92,6 @@ std::vector<Edge> edges_of(const Polygon& p) {
   return out;
 }
 
-namespace {
-// x of the crossings of the line y = y0 with the edges of p, sorted; y0 must not be a vertex y, so
-// every crossing is proper and int p ∩ {y = y0} = ∪_k (xs[2k], xs[2k+1]) (simple rings, §1.1).
 std::vector<Rational> crossings_at(const Polygon& p, const Rational& y0) {
   std::vector<Rational> xs;
   for (const Edge& e : edges_of(p)) {
@@ -104,6 +101,16 @@ std::vector<Rational> crossings_at(const Polygon& p, const Rational& y0) {
   std::sort(xs.begin(), xs.end());
   return xs;
 }
+
+std::vector<Rational> vertex_ys(const Polygon& p) {
+  std::vector<Rational> ys;
+  for (const Edge& e : edges_of(p)) ys.push_back(e.a->y);
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  return ys;
+}
+
+namespace {
 // A point strictly inside both polygons on the line y = y0 (no vertex of a or b on it), if any.
 std::optional<Point2> common_point_on_line(const Polygon& a, const Polygon& b, const Rational& y0) {
   const auto xa = crossings_at(a, y0), xb = crossings_at(b, y0);
@@ -162,10 +169,7 @@ Point2 interior_point(const Ring& ring) { return packoracle::interior_point(Poly
 Point2 interior_point(const Polygon& p) {
   // the line y0 halfway between the two lowest distinct vertex y's crosses the outer ring and no
   // vertex; the middle of its first interior interval is strictly inside (issue #14 item 7)
-  std::vector<Rational> ys;
-  for (const detail::Edge& e : detail::edges_of(p)) ys.push_back(e.a->y);
-  std::sort(ys.begin(), ys.end());
-  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  const std::vector<Rational> ys = detail::vertex_ys(p);
   if (ys.size() < 2) throw Error(ErrorCode::internal, "interior_point: polygon without area");
   const Rational y0 = (ys[0] + ys[1]) / 2;
   const auto xs = detail::crossings_at(p, y0);

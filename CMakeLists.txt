@@ -23,6 +23,15 @@ find_package(Threads REQUIRED)
 
 set(PACKORACLE_DATA_DEFAULT "${CMAKE_SOURCE_DIR}/../shared/data")
 
+# Build parts, one file per concern (sanitizers, fuzzing, LP solver, Python, install, ...):
+# cmake/pre/*.cmake run before the targets are defined (options, compiler flags, find_package),
+# cmake/post/*.cmake after them (extra targets, install rules). Sorted, so the order is fixed.
+file(GLOB PACKORACLE_PRE_PARTS ${CMAKE_SOURCE_DIR}/cmake/pre/*.cmake)
+list(SORT PACKORACLE_PRE_PARTS)
+foreach(part ${PACKORACLE_PRE_PARTS})
+  include(${part})
+endforeach()
+
 # --- libraries -------------------------------------------------------------------------------
 # One static library per layer, so a layer builds and tests on its own. Files named *_cgal.cpp
 # are the few CGAL-heavy translation units (each ~30–90 s and 1–3 GB to compile); the rest is
@@ -59,6 +68,13 @@ file(GLOB PACKORACLE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*
 add_executable(packoracle ${PACKORACLE_CLI_SOURCES})
 target_include_directories(packoracle PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(packoracle PRIVATE packoracle_core packoracle_nest2d packoracle_certify2d packoracle_3d CLI11::CLI11)
+
+# --- build parts that add targets or install rules (see cmake/pre above) ------------------------
+file(GLOB PACKORACLE_POST_PARTS ${CMAKE_SOURCE_DIR}/cmake/post/*.cmake)
+list(SORT PACKORACLE_POST_PARTS)
+foreach(part ${PACKORACLE_POST_PARTS})
+  include(${part})
+endforeach()
 
 # --- tests ---------------------------------------------------------------------------------------
 if(BUILD_TESTING)

@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(packoracle VERSION 0.1.0 LANGUAGES CXX)
+project(packoracle VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -50,9 +50,12 @@ function(packoracle_layer name)
     file(WRITE ${sources} "// empty layer\n")
   endif()
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR})
+  # Only include/ is public (issue #9); the root (private src/ headers) is each target's own.
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+                             PRIVATE ${CMAKE_SOURCE_DIR})
+  # CGAL is header-only and private: not exported (its link needs, gmp and mpfr, are public here).
   target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PkgConfig::GMPXX PkgConfig::MPFR
-                        Threads::Threads PRIVATE CGAL::CGAL)
+                        Threads::Threads PRIVATE $<BUILD_INTERFACE:CGAL::CGAL>)
   target_compile_definitions(${name} PUBLIC PACKORACLE_VERSION="${PROJECT_VERSION}")
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
 endfunction()
@@ -60,7 +63,7 @@ endfunction()
 packoracle_layer(packoracle_core core geom2d io)          # numbers, errors, JSON, shapes, predicates, Booleans
 packoracle_layer(packoracle_nest2d nest2d)                # NFP, IFP, feasible set, bottom-left (§1.2–1.5)
 packoracle_layer(packoracle_certify2d certify2d)          # layout certification (issue #3)
-packoracle_layer(packoracle_3d geom3d pack3d)             # meshes, scenes (§2, issue #4)
+packoracle_layer(packoracle_3d geom3d pack3d io/3d)       # meshes, scenes (§2, issue #4); io/3d: their readers/writers
 target_link_libraries(packoracle_nest2d PUBLIC packoracle_core)
 target_link_libraries(packoracle_certify2d PUBLIC packoracle_core packoracle_nest2d)
 target_link_libraries(packoracle_3d PUBLIC packoracle_core)

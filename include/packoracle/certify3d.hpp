@@ -2,6 +2,8 @@
 // Number model: exact rationals everywhere; every relation, containment and drop distance is decided
 // by exact predicates (GMP / CGAL Epeck inside src/pack3d/solid_ops_cgal.cpp). Doubles appear only
 // beside exact values in the output document. Output is byte-identical for every --jobs value.
+// The report is self-contained (ids, mesh names, pose deviations, counts): the writers in
+// packoracle/certify3d_json.hpp need nothing else.
 #pragma once
 #include <optional>
 #include <string>
@@ -21,9 +23,13 @@ const char* to_string(DropEvent e);
 
 struct StoneResult {
   std::string id;
+  bool id_is_number = false;         // the scene gave the id as an integer (written back as one)
+  std::string mesh;                  // the mesh file as written in the scene
   bool mesh_valid = false;
   std::optional<Error> mesh_error;   // part A's typed error when !mesh_valid
   bool rigid = true;
+  Rational orthonormality_deviation;  // of the pose: max_ij |(RᵀR − I)_ij| (0 when rigid)
+  Rational det_minus_one;             // of the pose: det R − 1
   Rational volume;                   // exact volume of the placed stone
   Box3 bbox;                         // of the placed stone
   bool inside = false;
@@ -52,18 +58,26 @@ struct Certify3dOptions {
   unsigned jobs = 1;
 };
 
+struct Certify3dCounts {
+  std::size_t stones = 0, pairs_checked = 0, overlapping_pairs = 0, touching_pairs = 0;
+  std::size_t outside = 0, invalid = 0, not_rigid = 0;  // stones not inside / invalid mesh / not rigid
+};
+
 struct Certify3dReport {
   bool feasible = false;
+  NumberModel numbers = NumberModel::decimal;  // the scene's number model
+  bool container_is_mesh = false;
+  std::string container_mesh;     // as written in the scene (container_is_mesh)
+  Box3 container_box;             // the box, or the mesh container's bbox
   std::vector<StoneResult> stones;
   std::vector<PairResult> pairs;  // pairs whose closed bounding boxes meet, in (a, b) order
   Metrics metrics;
   std::size_t pairs_checked = 0;   // = pairs.size()
+  Certify3dCounts counts;
 };
 
+// Writers (JSON, text): packoracle/certify3d_json.hpp.
 Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options = {});
-// Output document of `packoracle certify3d` (keys in docs/certify3d.md).
-OrderedJson to_json(const Certify3dReport& r, const Scene& scene);
-std::string to_text(const Certify3dReport& r, const Scene& scene);
 
 // Building blocks, exposed for tests (exact):
 // Relation of two closed valid solids, exact intersection volume and witness.

@@ -6,10 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "packoracle/json_io.hpp"
 #include "packoracle/mesh.hpp"
 
 namespace packoracle {
+
+// Why a cell is not conservative (the sampled profile misses the solid below, above, or both).
+enum class DeficitKind { conservative, no_sample, bottom, top, bottom_and_top };
+const char* to_string(DeficitKind k);
 
 struct HeightCell {
   long i = 0, j = 0;              // cell [i h,(i+1) h] × [j h,(j+1) h]
@@ -17,6 +20,11 @@ struct HeightCell {
   std::optional<Rational> sampled_bottom, sampled_top;  // B_s, T_s (none: no sample in the cell)
   Rational deficit;               // max(B_s − B, T − T_s, 0); T − B if there is no sample
   bool conservative() const { return sampled_bottom && deficit == 0; }
+  DeficitKind kind() const {
+    if (!sampled_bottom) return DeficitKind::no_sample;
+    const bool b = *sampled_bottom > bottom, t = *sampled_top < top;
+    return b && t ? DeficitKind::bottom_and_top : b ? DeficitKind::bottom : t ? DeficitKind::top : DeficitKind::conservative;
+  }
 };
 
 struct HeightmapReport {
@@ -26,14 +34,11 @@ struct HeightmapReport {
   long cells_with_solid = 0, non_conservative = 0, cells_without_sample = 0;
   Rational worst_deficit;          // max deficit (0 if conservative everywhere)
   std::optional<std::size_t> worst_cell;  // index into cells
+  bool conservative = true;        // non_conservative == 0: the verdict
 };
 
 // `mesh` should be a valid solid (the CLI checks it first). pitch > 0.
+// Writers (JSON, SVG): packoracle/heightmap_json.hpp.
 HeightmapReport heightmap_check(const Mesh& mesh, const Rational& pitch);
-// {"pitch", "grid", "cells_with_solid", "non_conservative", "worst_deficit", "cells": [only the
-//  non-conservative ones unless all_cells]}
-OrderedJson to_json(const HeightmapReport& r, bool all_cells = false);
-// A grid of coloured cells: green conservative, red shade ∝ deficit, white no solid.
-std::string heightmap_svg(const HeightmapReport& r);
 
 }  // namespace packoracle

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "packoracle/shape.hpp"
+#include "packoracle/text_io.hpp"
 
 namespace packoracle {
 
@@ -21,17 +22,7 @@ using OrderedJson = nlohmann::ordered_json;  // output documents keep their docu
 Json parse_json_exact(const std::string& text, const std::string& source_name);
 // Reads a file ("-" = standard input) and parses it as above. Throws io_error / json_syntax.
 Json read_json_file(const std::string& path);
-// Throws invalid_argument for a path that is not valid UTF-8 (it could not be echoed), io_error.
-std::string read_text_file(const std::string& path);
-// "-" = stdout. Claims the output for the run first (claim_output); if the --time-limit watchdog
-// already holds it, blocks (the watchdog prints "undecided" and ends the process).
-void write_text_file(const std::string& path, const std::string& text);
-
-// Exactly one result document per process (issue #14 item 9): the run and the --time-limit
-// watchdog both claim before printing; the first claim wins, so the other prints nothing.
-// Returns true if `who` holds the claim (now or already).
-enum class OutputClaimant { run, watchdog };
-bool claim_output(OutputClaimant who);
+// read_text_file, write_text_file, claim_output: packoracle/text_io.hpp (included above).
 
 // Number: a JSON integer, a float literal, or a string "3/7" / "0.1"; then the number model.
 Rational read_number(const Json& v, NumberModel model, const std::string& where);

@@ -1,7 +1,7 @@
 // packoracle/mesh_check.hpp — validity and exact mass properties of a triangle mesh (§2, issue #4).
 // Number model: exact rationals throughout (volume = Σ signed tetrahedra det(a,b,c)/6, exact);
 // self-intersection uses exact predicates (CGAL Epeck, inside src/geom3d/*_cgal.cpp only).
-// Doubles appear only in the JSON beside exact values.
+// Doubles appear only in the JSON beside exact values (writers: packoracle/mesh_check_json.hpp).
 #pragma once
 #include <optional>
 #include <string>
@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "packoracle/error.hpp"
-#include "packoracle/json_io.hpp"
 #include "packoracle/mesh.hpp"
 
 namespace packoracle {
@@ -55,10 +54,6 @@ struct MeshReport {
 };
 
 MeshReport check_mesh(const Mesh& m, const MeshCheckOptions& options = {});
-// {"valid", "closed", "manifold", "oriented", "self_intersections", "components", "genus", "volume",
-//  "center_of_mass", "bbox", ...} (docs/geom3d.md); `error` member added when !valid.
-OrderedJson to_json(const MeshReport& r);
-
 // Exact signed volume Σ det(a,b,c)/6 (positive for an outward closed mesh).
 Rational mesh_volume(const Mesh& m);
 // Exact centre of mass of the solid (uniform density); throws invalid_argument if volume is 0.
@@ -72,8 +67,5 @@ void require_valid_solid(const Mesh& m, long item);
 // Self-intersection pass alone (exact; box broad phase): intersecting face pairs, sorted.
 // Degenerate faces are skipped (check_mesh reports them separately).
 std::vector<std::pair<long, long>> self_intersecting_pairs(const Mesh& m);
-
-OrderedJson to_json(const Point3& p);  // ["x", "y", "z"] as "p/q"
-OrderedJson to_json(const Box3& b);    // {"min": [...], "max": [...]}
 
 }  // namespace packoracle

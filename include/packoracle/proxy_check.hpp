@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "packoracle/json_io.hpp"
 #include "packoracle/mesh.hpp"
 
 namespace packoracle {
@@ -17,6 +16,11 @@ struct ProxyPieceReport {
   bool convex = false;     // hull_volume == volume (the piece is a valid solid inside its hull)
 };
 
+// exact: no missed and no false volume, all pieces convex; conservative: only false volume;
+// unsafe: missed volume > 0 or a piece is not convex.
+enum class ProxyVerdict { exact, conservative, unsafe };
+const char* to_string(ProxyVerdict v);
+
 struct ProxyReport {
   Rational mesh_volume;
   Rational union_volume;    // vol(∪ pieces)
@@ -24,12 +28,13 @@ struct ProxyReport {
   Rational false_volume;    // vol(∪ pieces \ mesh): collisions the proxy invents
   std::vector<ProxyPieceReport> pieces;
   bool all_convex = false;
+  ProxyVerdict verdict = ProxyVerdict::unsafe;
 };
 
 // Every input must be a valid closed solid (require_valid_solid; item = -1 for the mesh, piece
 // index for a piece).
+// Writers: packoracle/proxy_json.hpp.
 ProxyReport proxy_check(const Mesh& mesh, const std::vector<Mesh>& pieces);
-OrderedJson to_json(const ProxyReport& r);
 
 // Exact Booleans of valid closed solids (CGAL corefinement, Epeck); result is exact. Throws
 // resource_limit when the result is not a manifold (e.g. solids touching along an edge only).

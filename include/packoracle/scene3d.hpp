@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "packoracle/json_io.hpp"
 #include "packoracle/mesh.hpp"
 
 namespace packoracle {
@@ -27,12 +26,7 @@ struct Pose {
   Rational det_minus_one;              // det R − 1
 };
 
-// The one pose reader (scenes and heightmap-check --pose): {"quaternion": [w,x,y,z] | "matrix":
-// [[..],[..],[..]], "translation": [x,y,z]}, every number exact. A quaternion gives R =
-// quaternion_to_matrix(q) (mesh.hpp); a matrix is applied as given and assessed (assess_rigidity).
-// Throws invalid_argument for q = 0 and for det R ≤ 0: a reflection (or a collapse) is not a rigid
-// motion (issue #14); wrong_type / bad_number / unknown_key for malformed input.
-Pose read_pose(const Json& v, NumberModel model, const std::string& where);
+// The pose reader read_pose (scenes and heightmap-check --pose) is in packoracle/scene3d_json.hpp.
 // Fills rigid / orthonormality_deviation / det_minus_one from pose.rotation.
 void assess_rigidity(Pose& pose);
 Point3 apply(const Pose& pose, const Point3& v);
@@ -63,8 +57,8 @@ struct Scene {
 // Reads a scene document (see docs/certify3d.md). Mesh paths are relative to the folder of
 // `scene_path`. Throws Error (unknown_key, missing_key, wrong_type, bad_number, io_error,
 // mesh_syntax, invalid_argument) with item = stone index where one is concerned.
+// A reader (src/io/3d/scene3d_json.cpp); read_scene_json, from a parsed document, is in
+// packoracle/scene3d_json.hpp.
 Scene read_scene(const std::string& scene_path, NumberModel model = NumberModel::decimal);
-// Same, from an already parsed document; `base_dir` resolves relative mesh paths.
-Scene read_scene_json(const Json& doc, const std::string& base_dir, NumberModel model = NumberModel::decimal);
 
 }  // namespace packoracle

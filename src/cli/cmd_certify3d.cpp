@@ -2,7 +2,7 @@
 // exact certification of a 3D stone packing; exit 0 feasible, 1 infeasible, 3 invalid input.
 #include <thread>
 
-#include "packoracle/certify3d.hpp"
+#include "packoracle/certify3d_json.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {
@@ -27,7 +27,7 @@ void add_certify3d_command(CLI::App& app, Runner& runner) {
       Certify3dOptions o;
       o.jobs = opts->jobs;
       const Certify3dReport rep = certify3d(scene, o);
-      write_text_file(opts->output, opts->format == "text" ? to_text(rep, scene) : dump(to_json(rep, scene)));
+      write_text_file(opts->output, opts->format == "text" ? to_text(rep) : dump(to_json(rep)));
       return rep.feasible ? ExitCode::ok : ExitCode::negative;
     };
   });

@@ -8,8 +8,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "packoracle/json_io.hpp"
-#include "packoracle/nest2d.hpp"
+#include "packoracle/geometry2d_json.hpp"
 #include "packoracle/svg.hpp"
 #include "src/cli/commands.hpp"
 
@@ -91,24 +90,15 @@ void add_nfp(CLI::App& app, Runner& runner) {
       const Polygon a = read_shape_file(o->fixed, model, 0);
       const Polygon b = read_shape_file(o->moving, model, 1);
       const Nfp n = nfp(a, b);
-      Region closure;
-      closure.faces = n.closure;
-      canonicalize(closure);
-      Region cracks;
-      cracks.edges = n.crack_edges;
-      cracks.points = n.crack_points;
-      canonicalize(cracks);
-      OrderedJson c = to_json(cracks);
-      OrderedJson cr = OrderedJson::object();
-      cr["edges"] = c["edges"];
-      cr["points"] = c["points"];
-      OrderedJson body = OrderedJson::object();
-      body["closure"] = to_json(closure);
-      body["cracks"] = std::move(cr);
-      OrderedJson doc = OrderedJson::object();
-      doc["nfp"] = std::move(body);
-      write_text_file(o->output, dump(doc));
+      write_text_file(o->output, dump(nfp_document(n)));
       if (!o->svg.empty()) {
+        Region closure;  // canonical order, as written
+        closure.faces = n.closure;
+        canonicalize(closure);
+        Region cracks;
+        cracks.edges = n.crack_edges;
+        cracks.points = n.crack_points;
+        canonicalize(cracks);
         svg::SvgDocument pic("NFP(A, B) = A ⊕ (−B): B+p overlaps A iff p ∈ int(closure) \\ cracks");
         pic.add_note("A = " + o->fixed + ", B = " + o->moving + ", numbers = " + to_string(model));
         pic.add_note(std::to_string(closure.faces.size()) + " closure face(s), " + std::to_string(cracks.edges.size()) +
@@ -161,9 +151,7 @@ void add_ifp(CLI::App& app, Runner& runner) {
       const Polygon b = read_shape_file(o->moving, model, 0);
       Region r = o->hull ? ifp_hull(s, b) : ifp(s, b);
       canonicalize(r);
-      OrderedJson doc = OrderedJson::object();
-      doc["ifp"] = to_json(r);
-      write_text_file(o->output, dump(doc));
+      write_text_file(o->output, dump(ifp_document(r)));
       if (!o->svg.empty()) {
         const std::string what = o->hull ? "hull IFP" : "IFP";
         svg::SvgDocument pic(o->hull ? "Hull-vertex IFP ∩_v (S − v) (approximation, --hull)"
@@ -213,43 +201,10 @@ void add_feasible(CLI::App& app, Runner& runner) {
     runner.action = [o] {
       check_outputs(*o);
       const NumberModel model = parse_number_model(o->numbers);
-      const Json doc_in = read_json_file(o->problem);
-      const std::string& w = o->problem;
-      check_keys(doc_in, {"sheet", "obstacles", "moving", "clearance"}, w);
-      FeasibleProblem pb;
-      pb.sheet = read_shape(require(doc_in, "sheet", w), model, kSheetItem, w + ".sheet");
-      long n = 0;
-      if (doc_in.contains("obstacles")) {
-        const Json& obs = doc_in.at("obstacles");
-        if (!obs.is_array()) throw Error(ErrorCode::wrong_type, w + ".obstacles must be an array of shapes");
-        n = static_cast<long>(obs.size());
-        for (long i = 0; i < n; ++i)
-          pb.obstacles.push_back(read_shape(obs[i], model, i, w + ".obstacles[" + std::to_string(i) + "]"));
-      }
-      pb.moving = read_shape(require(doc_in, "moving", w), model, n, w + ".moving");
-      if (doc_in.contains("clearance")) {
-        pb.clearance = read_number(doc_in.at("clearance"), model, w + ".clearance");
-        if (pb.clearance < 0)
-          throw Error(ErrorCode::invalid_argument, w + ".clearance must be >= 0, got " + to_string(pb.clearance));
-      }
+      const FeasibleProblem pb = read_feasible_problem(read_json_file(o->problem), model, o->problem);
       FeasibleResult res = feasible_set(pb);
-      canonicalize(res.feasible);
-      if (res.feasible.empty() != !res.bottom_left)
-        throw Error(ErrorCode::internal, "feasible_set: bottom_left present iff F non-empty violated");
-      OrderedJson doc = OrderedJson::object();
-      doc["feasible"] = to_json(res.feasible);
-      doc["bottom_left"] = res.bottom_left ? to_json(*res.bottom_left) : OrderedJson(nullptr);
-      // the double beside the exact value (design card), for display only
-      doc["bottom_left_double"] = res.bottom_left ? OrderedJson::array({to_double(res.bottom_left->x), to_double(res.bottom_left->y)})
-                                                  : OrderedJson(nullptr);
-      doc["dimension"] = res.bottom_left ? OrderedJson(res.dimension) : OrderedJson(nullptr);
-      doc["exact"] = res.exact;
-      doc["clearance"] = to_json(pb.clearance);
-      if (!res.decided) {  // σ > 0, nothing found, emptiness not proven (issue #14 item 4): exit 4
-        doc["verdict"] = "undecided";
-        doc["reason"] = res.undecided_reason;
-      }
-      write_text_file(o->output, dump(doc));
+      canonicalize(res.feasible);  // the SVG draws it in the written order
+      write_text_file(o->output, dump(to_json(res, pb.clearance)));
       if (!o->svg.empty()) {
         svg::SvgDocument pic("Feasible set F (closed, with lower-dimensional parts) and its bottom-left point");
         pic.add_note("problem = " + o->problem + ", numbers = " + to_string(model) + ", clearance = " +

@@ -2,56 +2,24 @@
 // certify3d (part B, cmd_certify3d.cpp) through add_certify3d_command.
 #include <iostream>
 
-#include "packoracle/heightmap_check.hpp"
-#include "packoracle/json_io.hpp"
-#include "packoracle/mesh.hpp"
-#include "packoracle/mesh_check.hpp"
-#include "packoracle/proxy_check.hpp"
-#include "packoracle/scene3d.hpp"
+#include "packoracle/heightmap_json.hpp"
+#include "packoracle/mesh_check_json.hpp"
+#include "packoracle/proxy_json.hpp"
+#include "packoracle/scene3d_json.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {
 
 namespace {
 
-// --format text: one "key: value" line per top-level member (values as compact JSON).
-std::string as_text(const OrderedJson& doc) {
-  std::string out;
-  for (auto it = doc.begin(); it != doc.end(); ++it) {
-    out += it.key() + ": ";
-    out += it.value().is_string() ? it.value().get<std::string>() : it.value().dump();
-    out += "\n";
-  }
-  return out;
-}
-
 void emit(const std::string& output, const std::string& format, const OrderedJson& doc) {
-  write_text_file(output, format == "text" ? as_text(doc) : dump(doc));
+  write_text_file(output, format == "text" ? key_value_text(doc) : dump(doc));
 }
 
 void add_format_option(CLI::App* sub, std::string& value) {
   sub->add_option("--format", value, "Output format: json (default) or text")
       ->check(CLI::IsMember({"json", "text"}))
       ->default_val("json");
-}
-
-// --pose: the scene format's pose, read by the one pose reader (scene3d.hpp read_pose; issue #14).
-struct PoseArg {
-  Pose pose;
-  OrderedJson doc;
-};
-
-PoseArg read_pose_arg(const std::string& text, NumberModel model) {
-  PoseArg p;
-  p.pose = read_pose(parse_json_exact(text, "--pose"), model, "--pose");
-  OrderedJson rows = OrderedJson::array();
-  for (const auto& row : p.pose.rotation)
-    rows.push_back(OrderedJson::array({to_json(row[0]), to_json(row[1]), to_json(row[2])}));
-  p.doc = OrderedJson::object();
-  p.doc["matrix"] = rows;
-  p.doc["translation"] = to_json(p.pose.translation);
-  p.doc["rigid"] = p.pose.rigid ? "rigid" : "not_rigid";
-  return p;
 }
 
 void add_mesh_check(CLI::App& app, Runner& runner) {
@@ -75,13 +43,7 @@ void add_mesh_check(CLI::App& app, Runner& runner) {
       MeshCheckOptions o;
       o.require_simple = opts->require_simple;
       const MeshReport r = check_mesh(m, o);
-      OrderedJson doc = to_json(r);
-      OrderedJson full = OrderedJson::object();
-      full["file"] = opts->input;
-      full["numbers"] = to_string(model);
-      full["require_simple"] = opts->require_simple;
-      for (auto it = doc.begin(); it != doc.end(); ++it) full[it.key()] = it.value();
-      emit(opts->output, opts->format, full);
+      emit(opts->output, opts->format, mesh_check_document(r, opts->input, model, opts->require_simple));
       if (!r.valid) {
         std::cerr << "packoracle: error: " << escape_for_display(r.error->what()) << "\n";
         return ExitCode::invalid_input;
@@ -111,16 +73,8 @@ void add_proxy_check(CLI::App& app, Runner& runner) {
       std::vector<Mesh> pieces;
       for (const auto& p : opts->pieces) pieces.push_back(read_mesh(p, model));
       const ProxyReport r = proxy_check(m, pieces);
-      OrderedJson doc = OrderedJson::object();
-      const bool unsafe = sgn(r.missed_volume) > 0 || !r.all_convex;
-      doc["verdict"] = unsafe ? "unsafe" : sgn(r.false_volume) > 0 ? "conservative" : "exact";
-      doc["file"] = opts->input;
-      doc["numbers"] = to_string(model);
-      OrderedJson body = to_json(r);
-      for (std::size_t i = 0; i < opts->pieces.size(); ++i) body["pieces"][i]["file"] = opts->pieces[i];
-      for (auto it = body.begin(); it != body.end(); ++it) doc[it.key()] = it.value();
-      emit(opts->output, opts->format, doc);
-      return unsafe ? ExitCode::negative : ExitCode::ok;
+      emit(opts->output, opts->format, proxy_check_document(r, opts->input, opts->pieces, model));
+      return r.verdict == ProxyVerdict::unsafe ? ExitCode::negative : ExitCode::ok;
     };
   });
 }
@@ -154,24 +108,17 @@ void add_heightmap_check(CLI::App& app, Runner& runner) {
         throw Error(ErrorCode::invalid_argument, "--pitch: " + e.message());
       }
       if (sgn(h) <= 0) throw Error(ErrorCode::invalid_argument, "--pitch must be > 0");
-      OrderedJson pose = nullptr;
+      std::optional<Pose> pose;
       require_valid_solid(m, 0);
       if (!opts->pose.empty()) {
-        const PoseArg p = read_pose_arg(opts->pose, model);
-        m = posed(m, p.pose);
-        pose = p.doc;
+        // --pose: the scene format's pose, read by the one pose reader (issue #14).
+        pose = read_pose(parse_json_exact(opts->pose, "--pose"), model, "--pose");
+        m = posed(m, *pose);
       }
       const HeightmapReport r = heightmap_check(m, h);
-      OrderedJson doc = OrderedJson::object();
-      doc["verdict"] = r.non_conservative == 0 ? "conservative" : "not_conservative";
-      doc["file"] = opts->input;
-      doc["numbers"] = to_string(model);
-      doc["pose"] = pose;
-      OrderedJson body = to_json(r, opts->all_cells);
-      for (auto it = body.begin(); it != body.end(); ++it) doc[it.key()] = it.value();
       if (!opts->svg.empty()) write_text_file(opts->svg, heightmap_svg(r));
-      emit(opts->output, opts->format, doc);
-      return r.non_conservative == 0 ? ExitCode::ok : ExitCode::negative;
+      emit(opts->output, opts->format, heightmap_check_document(r, opts->input, model, pose, opts->all_cells));
+      return r.conservative ? ExitCode::ok : ExitCode::negative;
     };
   });
 }

@@ -1,6 +1,6 @@
 // `packoracle validate SHAPE.json`: validates a shape document (§1.1) and prints it normalised
 // (outer CCW, holes CW, exact "p/q" coordinates) with its exact area.
-#include "packoracle/json_io.hpp"
+#include "packoracle/geometry2d_json.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {
@@ -18,14 +18,7 @@ void add_validate_command(CLI::App& app, Runner& runner) {
     runner.action = [opts] {
       const NumberModel model = parse_number_model(opts->numbers);
       const Polygon p = read_shape(read_json_file(opts->input), model, std::nullopt, opts->input);
-      OrderedJson doc = OrderedJson::object();
-      doc["valid"] = true;
-      doc["numbers"] = to_string(model);
-      doc["shape"] = to_json(p);
-      const Rational a = area(p);
-      doc["area"] = to_json(a);
-      doc["area_double"] = to_double(a);
-      write_text_file(opts->output, dump(doc));
+      write_text_file(opts->output, dump(validate_document(p, model)));
       return ExitCode::ok;
     };
   });

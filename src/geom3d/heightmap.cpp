@@ -172,76 +172,19 @@ HeightmapReport heightmap_check(const Mesh& mesh, const Rational& h) {
     }
     r.cells.push_back(std::move(hc));
   }
+  r.conservative = r.non_conservative == 0;
   return r;
 }
 
-OrderedJson to_json(const HeightmapReport& r, bool all_cells) {
-  OrderedJson o = OrderedJson::object();
-  o["pitch"] = to_json(r.pitch);
-  OrderedJson g = OrderedJson::object();
-  g["i"] = OrderedJson::array({r.i_min, r.i_max});
-  g["j"] = OrderedJson::array({r.j_min, r.j_max});
-  o["grid"] = g;
-  o["cells_with_solid"] = r.cells_with_solid;
-  o["non_conservative"] = r.non_conservative;
-  o["cells_without_sample"] = r.cells_without_sample;
-  o["conservative"] = r.non_conservative == 0;
-  o["worst_deficit"] = to_json(r.worst_deficit);
-  o["worst_deficit_double"] = to_double(r.worst_deficit);
-  o["worst_cell"] = r.worst_cell ? OrderedJson::array({r.cells[*r.worst_cell].i, r.cells[*r.worst_cell].j})
-                                 : OrderedJson(nullptr);
-  OrderedJson cells = OrderedJson::array();
-  for (const HeightCell& c : r.cells) {
-    if (!all_cells && c.conservative()) continue;
-    OrderedJson e = OrderedJson::object();
-    e["i"] = c.i;
-    e["j"] = c.j;
-    e["bottom"] = to_json(c.bottom);
-    e["top"] = to_json(c.top);
-    e["sampled_bottom"] = c.sampled_bottom ? to_json(*c.sampled_bottom) : OrderedJson(nullptr);
-    e["sampled_top"] = c.sampled_top ? to_json(*c.sampled_top) : OrderedJson(nullptr);
-    std::string kind = "conservative";
-    if (!c.sampled_bottom) kind = "no_sample";
-    else if (*c.sampled_bottom > c.bottom && *c.sampled_top < c.top) kind = "bottom_and_top";
-    else if (*c.sampled_bottom > c.bottom) kind = "bottom";
-    else if (*c.sampled_top < c.top) kind = "top";
-    e["kind"] = kind;
-    e["deficit"] = to_json(c.deficit);
-    e["deficit_double"] = to_double(c.deficit);
-    cells.push_back(e);
+const char* to_string(DeficitKind k) {
+  switch (k) {
+    case DeficitKind::conservative: return "conservative";
+    case DeficitKind::no_sample: return "no_sample";
+    case DeficitKind::bottom: return "bottom";
+    case DeficitKind::top: return "top";
+    case DeficitKind::bottom_and_top: return "bottom_and_top";
   }
-  o[all_cells ? "cells" : "non_conservative_cells"] = cells;
-  return o;
-}
-
-std::string heightmap_svg(const HeightmapReport& r) {
-  const long nx = r.i_max - r.i_min + 1, ny = r.j_max - r.j_min + 1;
-  const long px = std::max(2L, std::min(24L, 1200 / std::max(nx, ny)));
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << nx * px << "\" height=\"" << ny * px
-    << "\" viewBox=\"0 0 " << nx * px << ' ' << ny * px << "\">\n";
-  o << "<title>packoracle heightmap-check: pitch " << to_string(r.pitch) << ", " << r.non_conservative
-    << " non-conservative cells, worst deficit " << to_string(r.worst_deficit) << "</title>\n";
-  o << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  const double worst = to_double(r.worst_deficit);
-  for (const HeightCell& c : r.cells) {
-    std::string fill;
-    if (c.conservative()) fill = "#9be39b";
-    else if (!c.sampled_bottom) fill = "#5577dd";
-    else {
-      const double t = worst > 0 ? std::min(1.0, to_double(c.deficit) / worst) : 1.0;
-      const int g = static_cast<int>(200 * (1 - t));
-      char buf[16];
-      std::snprintf(buf, sizeof buf, "#ff%02x%02x", g, g);
-      fill = buf;
-    }
-    // y grows upwards in the grid, downwards in SVG
-    o << "<rect x=\"" << (c.i - r.i_min) * px << "\" y=\"" << (r.j_max - c.j) * px << "\" width=\"" << px
-      << "\" height=\"" << px << "\" fill=\"" << fill << "\"><title>(" << c.i << ',' << c.j
-      << ") deficit " << to_string(c.deficit) << "</title></rect>\n";
-  }
-  o << "</svg>\n";
-  return o.str();
+  return "?";
 }
 
 }  // namespace packoracle

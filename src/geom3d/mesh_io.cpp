@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "packoracle/error.hpp"
-#include "packoracle/json_io.hpp"
+#include "packoracle/text_io.hpp"
 #include "packoracle/mesh.hpp"
 
 namespace packoracle {

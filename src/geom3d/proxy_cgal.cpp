@@ -98,29 +98,19 @@ ProxyReport proxy_check(const Mesh& mesh, const std::vector<Mesh>& pieces) {
   const Rational with_mesh = detail3d::union_volume(all);
   r.missed_volume = with_mesh - r.union_volume;
   r.false_volume = with_mesh - r.mesh_volume;
+  r.verdict = sgn(r.missed_volume) > 0 || !r.all_convex ? ProxyVerdict::unsafe
+              : sgn(r.false_volume) > 0                  ? ProxyVerdict::conservative
+                                                         : ProxyVerdict::exact;
   return r;
 }
 
-OrderedJson to_json(const ProxyReport& r) {
-  OrderedJson o = OrderedJson::object();
-  o["mesh_volume"] = to_json(r.mesh_volume);
-  o["union_volume"] = to_json(r.union_volume);
-  o["missed_volume"] = to_json(r.missed_volume);
-  o["missed_volume_double"] = to_double(r.missed_volume);
-  o["false_volume"] = to_json(r.false_volume);
-  o["false_volume_double"] = to_double(r.false_volume);
-  o["all_convex"] = r.all_convex;
-  OrderedJson ps = OrderedJson::array();
-  for (const auto& p : r.pieces) {
-    OrderedJson e = OrderedJson::object();
-    e["volume"] = to_json(p.volume);
-    e["hull_volume"] = to_json(p.hull_volume);
-    e["convex"] = p.convex;
-    e["concavity_volume"] = to_json(p.hull_volume - p.volume);
-    ps.push_back(e);
+const char* to_string(ProxyVerdict v) {
+  switch (v) {
+    case ProxyVerdict::exact: return "exact";
+    case ProxyVerdict::conservative: return "conservative";
+    case ProxyVerdict::unsafe: return "unsafe";
   }
-  o["pieces"] = ps;
-  return o;
+  return "?";
 }
 
 }  // namespace packoracle

@@ -6,7 +6,6 @@
 #include <memory>
 #include <exception>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "src/pack3d/drop3d.hpp"
@@ -109,6 +108,10 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
   const unsigned jobs = std::max(1u, options.jobs);
   const std::size_t n = scene.stones.size();
   Certify3dReport rep;
+  rep.numbers = scene.numbers;
+  rep.container_is_mesh = scene.container_kind == Scene::ContainerKind::mesh;
+  rep.container_mesh = scene.container_text;
+  rep.container_box = scene.box;
   rep.stones.resize(n);
 
   // 1. Each distinct mesh file is checked once (part A's exact mesh check).
@@ -121,8 +124,12 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
     const SceneStone& st = scene.stones[i];
     StoneResult& s = rep.stones[i];
     s.id = st.id;
+    s.id_is_number = st.id_is_number;
+    s.mesh = st.mesh_text;
     const MeshReport& mr = mesh_reports[st.mesh_index];
     s.rigid = st.pose.rigid;
+    s.orthonormality_deviation = st.pose.orthonormality_deviation;
+    s.det_minus_one = st.pose.det_minus_one;
     s.volume = mesh_volume(st.placed);
     s.bbox = bounding_box(st.placed);
     // A linear map with det ≤ 0 turns a valid solid inside out or flat: not a valid placed solid.
@@ -230,145 +237,13 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
   for (const StoneResult& s : rep.stones) rep.feasible = rep.feasible && s.mesh_valid && s.rigid && s.inside;
   for (const PairResult& p : rep.pairs)
     rep.feasible = rep.feasible && p.relation != PairRelation::overlap && p.relation != PairRelation::unchecked;
+  Certify3dCounts& c = rep.counts;
+  c.stones = rep.stones.size();
+  c.pairs_checked = rep.pairs.size();
+  for (const PairResult& p : rep.pairs)
+    c.overlapping_pairs += p.relation == PairRelation::overlap, c.touching_pairs += p.relation == PairRelation::touching;
+  for (const StoneResult& st : rep.stones) c.outside += !st.inside, c.invalid += !st.mesh_valid, c.not_rigid += !st.rigid;
   return rep;
-}
-
-namespace {
-
-OrderedJson id_json(const SceneStone& s) {
-  if (s.id_is_number) return OrderedJson::parse(s.id);
-  return OrderedJson(s.id);
-}
-OrderedJson opt_rational(const std::optional<Rational>& x) { return x ? to_json(*x) : OrderedJson(nullptr); }
-OrderedJson opt_double(const std::optional<Rational>& x) { return x ? OrderedJson(to_double(*x)) : OrderedJson(nullptr); }
-
-OrderedJson error_json(const Error& e) {
-  OrderedJson o = OrderedJson::object();
-  o["code"] = to_string(e.code());
-  o["message"] = e.message();
-  o["vertex"] = e.vertex() ? OrderedJson(*e.vertex()) : OrderedJson(nullptr);
-  return o;
-}
-
-}  // namespace
-
-OrderedJson to_json(const Certify3dReport& r, const Scene& scene) {
-  OrderedJson doc = OrderedJson::object();
-  doc["verdict"] = r.feasible ? "feasible" : "infeasible";
-  doc["numbers"] = to_string(scene.numbers);
-  OrderedJson c = OrderedJson::object();
-  if (scene.container_kind == Scene::ContainerKind::box) {
-    c["box"] = to_json(scene.box);
-  } else {
-    c["mesh"] = scene.container_text;
-    c["bbox"] = to_json(scene.box);
-  }
-  doc["container"] = c;
-  OrderedJson stones = OrderedJson::array();
-  for (std::size_t i = 0; i < r.stones.size(); ++i) {
-    const StoneResult& s = r.stones[i];
-    const SceneStone& st = scene.stones[i];
-    OrderedJson o = OrderedJson::object();
-    o["id"] = id_json(st);
-    o["valid"] = s.mesh_valid;
-    o["volume"] = to_json(s.volume);
-    o["volume_double"] = to_double(s.volume);
-    o["inside"] = s.inside;
-    o["drop_distance"] = s.mesh_valid ? opt_rational(s.drop_distance) : OrderedJson(nullptr);
-    o["drop_distance_double"] = s.mesh_valid ? opt_double(s.drop_distance) : OrderedJson(nullptr);
-    o["drop_event"] = s.mesh_valid ? OrderedJson(to_string(s.drop_event)) : OrderedJson(nullptr);
-    if (s.drop_against) o["drop_against"] = id_json(scene.stones[*s.drop_against]);
-    else if (s.drop_against_container) o["drop_against"] = "container";
-    else o["drop_against"] = nullptr;
-    o["rigid"] = s.rigid;
-    if (!s.rigid) {
-      OrderedJson d = OrderedJson::object();
-      d["status"] = "not_rigid";
-      d["orthonormality_deviation"] = to_json(st.pose.orthonormality_deviation);
-      d["orthonormality_deviation_double"] = to_double(st.pose.orthonormality_deviation);
-      d["det_minus_one"] = to_json(st.pose.det_minus_one);
-      d["det_minus_one_double"] = to_double(st.pose.det_minus_one);
-      o["pose"] = d;
-    }
-    o["mesh"] = st.mesh_text;
-    o["bbox"] = to_json(s.bbox);
-    if (s.mesh_error) o["error"] = error_json(*s.mesh_error);
-    stones.push_back(std::move(o));
-  }
-  doc["stones"] = std::move(stones);
-  OrderedJson pairs = OrderedJson::array();
-  for (const PairResult& p : r.pairs) {
-    OrderedJson o = OrderedJson::object();
-    o["stones"] = OrderedJson::array({id_json(scene.stones[p.a]), id_json(scene.stones[p.b])});
-    o["relation"] = to_string(p.relation);
-    o["intersection_volume"] = p.relation == PairRelation::unchecked ? OrderedJson(nullptr) : to_json(p.intersection_volume);
-    o["intersection_volume_double"] =
-        p.relation == PairRelation::unchecked ? OrderedJson(nullptr) : OrderedJson(to_double(p.intersection_volume));
-    o["witness"] = p.witness ? to_json(*p.witness) : OrderedJson(nullptr);
-    pairs.push_back(std::move(o));
-  }
-  doc["pairs"] = std::move(pairs);
-  const Metrics& m = r.metrics;
-  OrderedJson mj = OrderedJson::object();
-  mj["rho_honest"] = opt_rational(m.rho_honest);
-  mj["rho_honest_double"] = opt_double(m.rho_honest);
-  mj["rho_container"] = opt_rational(m.rho_container);
-  mj["rho_container_double"] = opt_double(m.rho_container);
-  mj["rho_bbox"] = opt_rational(m.rho_bbox);
-  mj["rho_bbox_double"] = opt_double(m.rho_bbox);
-  mj["used_height"] = to_json(m.used_height);
-  mj["used_height_double"] = to_double(m.used_height);
-  mj["floor_area"] = to_json(m.floor_area);
-  mj["container_volume"] = to_json(m.container_volume);
-  mj["volume_sum"] = to_json(m.volume_sum);
-  mj["bbox_volume_sum"] = to_json(m.bbox_volume_sum);
-  doc["metrics"] = std::move(mj);
-  std::size_t overlaps = 0, touching = 0, outside = 0, invalid = 0, not_rigid = 0;
-  for (const PairResult& p : r.pairs) overlaps += p.relation == PairRelation::overlap, touching += p.relation == PairRelation::touching;
-  for (const StoneResult& s : r.stones) outside += !s.inside, invalid += !s.mesh_valid, not_rigid += !s.rigid;
-  OrderedJson counts = OrderedJson::object();
-  counts["stones"] = r.stones.size();
-  counts["pairs_checked"] = r.pairs.size();
-  counts["overlapping_pairs"] = overlaps;
-  counts["touching_pairs"] = touching;
-  counts["outside"] = outside;
-  counts["invalid"] = invalid;
-  counts["not_rigid"] = not_rigid;
-  doc["counts"] = std::move(counts);
-  return doc;
-}
-
-std::string to_text(const Certify3dReport& r, const Scene& scene) {
-  std::ostringstream os;
-  os << "verdict: " << (r.feasible ? "feasible" : "infeasible") << "\n";
-  for (std::size_t i = 0; i < r.stones.size(); ++i) {
-    const StoneResult& s = r.stones[i];
-    os << "stone " << s.id << ": " << (s.mesh_valid ? "valid" : "INVALID") << (s.rigid ? "" : " NOT_RIGID")
-       << " volume=" << to_string(s.volume) << " (" << to_double(s.volume) << ") " << (s.inside ? "inside" : "OUTSIDE");
-    if (s.mesh_valid) {
-      os << " drop=" << (s.drop_distance ? to_string(*s.drop_distance) : std::string("inf")) << " ("
-         << to_string(s.drop_event);
-      if (s.drop_against) os << " " << scene.stones[*s.drop_against].id;
-      else if (s.drop_against_container) os << " container";
-      os << ")";
-    }
-    os << "\n";
-  }
-  for (const PairResult& p : r.pairs) {
-    os << "pair " << scene.stones[p.a].id << " " << scene.stones[p.b].id << ": " << to_string(p.relation);
-    if (p.relation == PairRelation::overlap) {
-      os << " volume=" << to_string(p.intersection_volume) << " (" << to_double(p.intersection_volume) << ") witness=("
-         << to_string(p.witness->x) << ", " << to_string(p.witness->y) << ", " << to_string(p.witness->z) << ")";
-    }
-    os << "\n";
-  }
-  const Metrics& m = r.metrics;
-  auto q = [](const std::optional<Rational>& x) {
-    return x ? to_string(*x) + " (" + std::to_string(to_double(*x)) + ")" : std::string("n/a");
-  };
-  os << "used_height: " << to_string(m.used_height) << " (" << to_double(m.used_height) << ")\n";
-  os << "rho_honest: " << q(m.rho_honest) << "\nrho_container: " << q(m.rho_container) << "\nrho_bbox: " << q(m.rho_bbox) << "\n";
-  return os.str();
 }
 
 }  // namespace packoracle

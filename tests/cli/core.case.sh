@@ -1,6 +1,6 @@
 # Core CLI contract (issue #2): version, usage errors, validation errors with exit code 3.
 expect_exit 0 --version
-expect_output_contains "packoracle 0.1.0"
+expect_output_contains "packoracle 0.2.0"
 expect_exit 2 no-such-command
 expect_exit 2 validate
 expect_exit 0 validate "$FIX/shapes/square_with_hole.json"

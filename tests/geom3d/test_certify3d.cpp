@@ -5,7 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "packoracle/certify3d.hpp"
+#include "packoracle/certify3d_json.hpp"
+#include "packoracle/scene3d_json.hpp"
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/scene3d.hpp"
 #include "src/pack3d/solid_ops.hpp"

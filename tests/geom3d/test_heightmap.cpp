@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "packoracle/heightmap_check.hpp"
+#include "packoracle/heightmap_json.hpp"
 #include "packoracle/mesh_check.hpp"
 #include "tests/test_support.hpp"
 

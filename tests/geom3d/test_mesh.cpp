@@ -3,7 +3,7 @@
 #include <rapidcheck/catch.h>
 
 #include "packoracle/mesh.hpp"
-#include "packoracle/mesh_check.hpp"
+#include "packoracle/mesh_check_json.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;

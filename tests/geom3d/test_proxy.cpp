@@ -7,7 +7,7 @@
 #include <rapidcheck/catch.h>
 
 #include "packoracle/mesh_check.hpp"
-#include "packoracle/proxy_check.hpp"
+#include "packoracle/proxy_json.hpp"
 #include "src/pack3d/solid_ops.hpp"
 #include "tests/test_support.hpp"
 

@@ -1,7 +1,8 @@
 // Scene JSON reader and exact poses (issue #4 part B; docs/certify3d.md §scene).
 #include <catch2/catch.hpp>
 
-#include "packoracle/certify3d.hpp"
+#include "packoracle/certify3d_json.hpp"
+#include "packoracle/scene3d_json.hpp"
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/scene3d.hpp"
 #include "tests/test_support.hpp"

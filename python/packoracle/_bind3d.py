@@ -1,0 +1,2 @@
+"""3D functions (mesh_check, certify3d): see below."""
+__all__ = []

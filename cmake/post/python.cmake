@@ -69,4 +69,10 @@ if(BUILD_TESTING)
   add_test(NAME python.properties_fresh COMMAND ${_po_pytest} -m property --fresh-seed)
   set_tests_properties(python.unit python.properties python.properties_fresh PROPERTIES
                        SKIP_RETURN_CODE 77 ENVIRONMENT "${_po_pytest_env}")
+  if(PACKORACLE_PYTHON)
+    # `cmake --install` into a scratch prefix, then import from there (not from the build tree)
+    set(_po_inst ${CMAKE_BINARY_DIR}/python_install_test)
+    add_test(NAME python.install COMMAND /bin/sh -c
+      "rm -rf '${_po_inst}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${_po_inst}' >/dev/null && cd / && PYTHONPATH='${_po_inst}/${PACKORACLE_PYTHON_INSTALL_DIR}' '${Python3_EXECUTABLE}' -c \"import packoracle; assert packoracle.__file__.startswith('${_po_inst}'), packoracle.__file__; print(packoracle.__file__, packoracle.nfp([(0,0),(1,0),(0,1)], [(0,0),(1,0),(0,1)]).closure)\"")
+  endif()
 endif()

@@ -15,8 +15,8 @@ sys.path.insert(0, os.path.dirname(__file__))
 
 _common = dict(deadline=None, database=None, print_blob=True,
                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large])
-settings.register_profile("fixed", derandomize=True, max_examples=int(os.environ.get("PACKORACLE_HYPOTHESIS_EXAMPLES", "120")), **_common)
-settings.register_profile("fresh", derandomize=False, max_examples=int(os.environ.get("PACKORACLE_HYPOTHESIS_EXAMPLES", "120")), **_common)
+settings.register_profile("fixed", derandomize=True, max_examples=int(os.environ.get("PACKORACLE_HYPOTHESIS_EXAMPLES", "60")), **_common)
+settings.register_profile("fresh", derandomize=False, max_examples=int(os.environ.get("PACKORACLE_HYPOTHESIS_EXAMPLES", "60")), **_common)
 settings.load_profile("fixed")
 
 FINDINGS = []

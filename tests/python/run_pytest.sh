@@ -16,4 +16,4 @@ if [ "$1" = "--fresh-seed" ]; then
   profile="--hypothesis-profile=fresh --hypothesis-seed=$seed"
 fi
 cd "$testdir" || exit 1
-PYTHONPATH="$moddir${PYTHONPATH:+:$PYTHONPATH}" exec "$py" -m pytest -q -p no:cacheprovider -rs $profile "$testdir" "$@"
+PYTHONPATH="$moddir${PYTHONPATH:+:$PYTHONPATH}" exec "$py" -m pytest -q -p no:cacheprovider -rs $profile . "$@"

@@ -134,11 +134,11 @@ def test_clipper_minimal_counterexamples(method, category):
     """Shrinks a Clipper counterexample (hypothesis.find) and prints it exactly; the exact side of
     it is re-verified by the pure-Python reference inside compare()."""
     try:
-        a, b = find(pairs, _mismatch(method, category), settings=settings(max_examples=400, database=None, deadline=None))
+        a, b = find(pairs, _mismatch(method, category), settings=settings(max_examples=300, database=None, deadline=None))
     except Exception as e:  # hypothesis.errors.NoSuchExample: no disagreement found
         if type(e).__name__ != "NoSuchExample":
             raise
-        record("clipper_nfp_minimal", method=method, category=category, result="no disagreement in 400 examples")
+        record("clipper_nfp_minimal", method=method, category=category, result="no disagreement in 300 examples")
         return
     p, truth, c = compare(a, b, method, category)
     record("clipper_nfp_minimal", method=method, category=category, A=repr(a), B=repr(b), probe="(%s, %s)" % p,

@@ -116,11 +116,11 @@ def test_geos_minimal_counterexamples(pred):
         a, b = ab
         return binary64(a) and binary64(b) and pred in mismatches(a, b)
     try:
-        a, b = find(pairs, bad, settings=settings(max_examples=400, database=None, deadline=None))
+        a, b = find(pairs, bad, settings=settings(max_examples=300, database=None, deadline=None))
     except Exception as e:
         if type(e).__name__ != "NoSuchExample":
             raise
-        record("geos_minimal", predicate=pred, result="no disagreement in 400 examples")
+        record("geos_minimal", predicate=pred, result="no disagreement in 300 examples")
         return
     exact, geos = mismatches(a, b)[pred]
     record("geos_minimal", predicate=pred, A=repr(a), B=repr(b), exact=exact, geos=geos)

@@ -141,4 +141,6 @@ def test_geos_regressions(case):
     a, b = po.shape(case["A"]), po.shape(case["B"])
     assert binary64(a) and binary64(b)
     assert exact_relation(a, b)[case["predicate"]] == case["exact"]
+    if "exact_area" in case:  # hand-derived: the sliver triangle with legs 1/16 and 2^-1074
+        assert po.intersection_area(a, b) == po.exact(case["exact_area"])
     assert geos_relation(a, b)[case["predicate"]] == case["geos"]

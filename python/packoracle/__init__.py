@@ -55,21 +55,6 @@ def shape(x, numbers="decimal", item=None, where="shape"):
     raise TypeError("a shape is a packoracle.Polygon, a shape dict, a ring or a file path, not %r" % (type(x).__name__,))
 
 
-def _problem_doc(problem):
-    if isinstance(problem, (str, bytes, _os.PathLike)):
-        path = _os.fsdecode(problem)
-        try:
-            with open(path, "rb") as f:
-                raw = f.read()
-        except OSError as e:
-            raise IoError("cannot read '%s': %s" % (path, e.strerror), "io_error") from None
-        from ._documents import load_text
-        return load_text(raw.decode("utf-8", "replace")), path
-    if isinstance(problem, dict):
-        return problem, "problem"
-    raise TypeError("a feasible problem is a dict or a file path")
-
-
 # --- 2D kernels (§1.2–1.5) -------------------------------------------------------------------------
 def nfp(fixed, moving, numbers="decimal"):
     """NFP(A, B) = A ⊕ (−B) with its cracks (§1.2) as an Nfp: B+p overlaps A iff nfp.overlaps(p).
@@ -85,27 +70,19 @@ def ifp(sheet, moving, hull=False, numbers="decimal"):
 
 def feasible(problem=None, sheet=None, obstacles=(), moving=None, clearance=0, numbers="decimal"):
     """Feasible set F and bottom-left point (§1.4–1.5) as a FeasibleResult. Give the CLI's problem
-    document (dict or file path) or sheet / obstacles / moving / clearance. Error items: sheet -1,
-    obstacles 0..n-1, moving n. ``result.decided`` is False when σ > 0 and emptiness is unproven."""
-    where = "problem"
+    document (dict or file path; read by the CLI's reader) or sheet / obstacles / moving /
+    clearance. Error items: sheet -1, obstacles 0..n-1, moving n. ``result.decided`` is False when
+    σ > 0 and emptiness is unproven."""
+    if isinstance(problem, (str, bytes, _os.PathLike)):
+        return _core._feasible_file(_os.fsdecode(problem), numbers)
+    if isinstance(problem, dict):
+        return _core._feasible_doc(document_text(problem), numbers, "problem")
     if problem is not None:
-        doc, where = _problem_doc(problem)
-        unknown = sorted(set(doc) - {"sheet", "obstacles", "moving", "clearance"})
-        if unknown:
-            raise DocumentError("%s: unknown key '%s' (allowed: sheet, obstacles, moving, clearance)" % (where, unknown[0]),
-                                "unknown_key")
-        for key in ("sheet", "moving"):
-            if key not in doc:
-                raise DocumentError("%s: missing key '%s'" % (where, key), "missing_key")
-        sheet, moving = doc["sheet"], doc["moving"]
-        obstacles = doc.get("obstacles", [])
-        clearance = doc.get("clearance", 0)
-        if not isinstance(obstacles, list):
-            raise DocumentError(where + ".obstacles must be an array of shapes", "wrong_type")
+        raise TypeError("a feasible problem is a dict or a file path")
     n = len(obstacles)
-    s = shape(sheet, numbers, -1, where + ".sheet")
-    obs = [shape(o, numbers, i, "%s.obstacles[%d]" % (where, i)) for i, o in enumerate(obstacles)]
-    b = shape(moving, numbers, n, where + ".moving")
+    s = shape(sheet, numbers, -1, "sheet")
+    obs = [shape(o, numbers, i, "obstacles[%d]" % i) for i, o in enumerate(obstacles)]
+    b = shape(moving, numbers, n, "moving")
     return _core._feasible(s, obs, b, exact(clearance, numbers))
 
 

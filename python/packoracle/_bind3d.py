@@ -3,11 +3,11 @@ import os
 
 from . import _core
 from ._core import (Mesh, MeshReport, PairRelation, DropEvent, StoneResult, PairResult, Metrics3d,  # noqa: F401
-                    Certify3dReport)
+                    Certify3dReport, Certify3dCounts)
 from ._documents import dumps
 
 __all__ = ["Mesh", "MeshReport", "PairRelation", "DropEvent", "StoneResult", "PairResult", "Metrics3d",
-           "Certify3dReport", "mesh", "mesh_check", "certify3d"]
+           "Certify3dReport", "Certify3dCounts", "mesh", "mesh_check", "certify3d"]
 
 
 def mesh(x, numbers="decimal", format=None):

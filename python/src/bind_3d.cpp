@@ -2,9 +2,12 @@
 // certify3d report with its stone and pair records, same fields as the C++ values
 // (mesh_check.hpp, certify3d.hpp). The kernels run with the GIL released.
 #include "packoracle/certify3d.hpp"
+#include "packoracle/certify3d_json.hpp"
 #include "packoracle/mesh.hpp"
 #include "packoracle/mesh_check.hpp"
+#include "packoracle/mesh_check_json.hpp"
 #include "packoracle/scene3d.hpp"
+#include "packoracle/scene3d_json.hpp"
 #include "python/src/pybind_common.hpp"
 
 namespace packoracle::py {
@@ -21,11 +24,6 @@ pyb::object error_object(const std::optional<Error>& e) {
 }
 
 pyb::tuple box_of(const Box3& b) { return pyb::make_tuple(b.min, b.max); }
-
-// certify3d's report with its two CLI renderings (they need the scene, which stays in C++).
-struct Certify3dResult : Certify3dReport {
-  std::string json, text;
-};
 
 #define RO3(T, f) .def_readonly(#f, &T::f)
 
@@ -69,9 +67,10 @@ PACKORACLE_PY_BIND_ORDERED(0, geometry3d_types) {
       .value("floor", DropEvent::floor).value("vertex_face", DropEvent::vertex_face).value("face_vertex", DropEvent::face_vertex)
       .value("edge_edge", DropEvent::edge_edge).value("overlap", DropEvent::overlap).value("none", DropEvent::none);
   pyb::class_<StoneResult>(m, "StoneResult")
-      RO3(StoneResult, id) RO3(StoneResult, mesh_valid)
+      RO3(StoneResult, id) RO3(StoneResult, id_is_number) RO3(StoneResult, mesh) RO3(StoneResult, mesh_valid)
       .def_property_readonly("mesh_error", [](const StoneResult& s) { return error_object(s.mesh_error); })
-      RO3(StoneResult, rigid) RO3(StoneResult, volume)
+      RO3(StoneResult, rigid) RO3(StoneResult, orthonormality_deviation) RO3(StoneResult, det_minus_one)
+      RO3(StoneResult, volume)
       .def_property_readonly("bbox", [](const StoneResult& s) { return box_of(s.bbox); })
       RO3(StoneResult, inside) RO3(StoneResult, drop_distance) RO3(StoneResult, drop_event) RO3(StoneResult, drop_against)
       RO3(StoneResult, drop_against_container);
@@ -81,15 +80,19 @@ PACKORACLE_PY_BIND_ORDERED(0, geometry3d_types) {
   pyb::class_<Metrics>(m, "Metrics3d")
       RO3(Metrics, used_height) RO3(Metrics, floor_area) RO3(Metrics, container_volume) RO3(Metrics, volume_sum)
       RO3(Metrics, bbox_volume_sum) RO3(Metrics, rho_honest) RO3(Metrics, rho_container) RO3(Metrics, rho_bbox);
-  pyb::class_<Certify3dResult>(m, "Certify3dReport", "the result of certify3d (certify3d.hpp; docs/certify3d.md)")
-      .def_readonly("feasible", &Certify3dReport::feasible)
-      .def_readonly("stones", &Certify3dReport::stones)
-      .def_readonly("pairs", &Certify3dReport::pairs)
-      .def_readonly("metrics", &Certify3dReport::metrics)
-      .def_readonly("pairs_checked", &Certify3dReport::pairs_checked)
-      .def("to_json", [](const Certify3dResult& r) { return r.json; }, "the CLI's JSON document (byte-identical)")
-      .def("text", [](const Certify3dResult& r) { return r.text; }, "the CLI's --format text output")
-      .def("__repr__", [](const Certify3dResult& r) {
+  pyb::class_<Certify3dCounts>(m, "Certify3dCounts")
+      RO3(Certify3dCounts, stones) RO3(Certify3dCounts, pairs_checked) RO3(Certify3dCounts, overlapping_pairs)
+      RO3(Certify3dCounts, touching_pairs) RO3(Certify3dCounts, outside) RO3(Certify3dCounts, invalid)
+      RO3(Certify3dCounts, not_rigid);
+  pyb::class_<Certify3dReport>(m, "Certify3dReport", "the result of certify3d (certify3d.hpp; docs/certify3d.md)")
+      RO3(Certify3dReport, feasible) RO3(Certify3dReport, numbers) RO3(Certify3dReport, container_is_mesh)
+      RO3(Certify3dReport, container_mesh)
+      .def_property_readonly("container_box", [](const Certify3dReport& r) { return box_of(r.container_box); })
+      RO3(Certify3dReport, stones) RO3(Certify3dReport, pairs) RO3(Certify3dReport, metrics)
+      RO3(Certify3dReport, pairs_checked) RO3(Certify3dReport, counts)
+      .def("to_json", [](const Certify3dReport& r) { return dump(to_json(r)); }, "the CLI's JSON document (byte-identical)")
+      .def("text", [](const Certify3dReport& r) { return to_text(r); }, "the CLI's --format text output")
+      .def("__repr__", [](const Certify3dReport& r) {
         return std::string("Certify3dReport(feasible=") + (r.feasible ? "True" : "False") + ", stones=" +
                std::to_string(r.stones.size()) + ", pairs=" + std::to_string(r.pairs.size()) + ")";
       });
@@ -115,11 +118,7 @@ PACKORACLE_PY_BIND(geometry3d) {
   auto run = [](const Scene& scene, unsigned jobs) {
     Certify3dOptions o;
     o.jobs = jobs;
-    Certify3dResult r;
-    static_cast<Certify3dReport&>(r) = certify3d(scene, o);
-    r.json = dump(to_json(static_cast<const Certify3dReport&>(r), scene));
-    r.text = to_text(r, scene);
-    return r;
+    return certify3d(scene, o);
   };
   m.def("_certify3d_file", [run](const std::string& path, const std::string& numbers, unsigned jobs) {
     const NumberModel model = model_of(numbers);

@@ -2,6 +2,7 @@
 // FeasibleResult; nfp / ifp / feasible (§1.2–1.5) and the exact 2D tools (Booleans, predicates).
 // Every kernel call runs with the GIL released.
 #include "packoracle/booleans.hpp"
+#include "packoracle/geometry2d_json.hpp"
 #include "packoracle/json_io.hpp"
 #include "packoracle/nest2d.hpp"
 #include "packoracle/predicates.hpp"
@@ -39,6 +40,20 @@ pyb::dict polygon_doc(const Polygon& p) {
 
 const char* location_name(Location l) {
   return l == Location::inside ? "inside" : l == Location::boundary ? "boundary" : "outside";
+}
+
+// FeasibleResult with the clearance it was computed for (its JSON document echoes it).
+struct Feasible : FeasibleResult {
+  Rational clearance;
+};
+
+Feasible run_feasible(const FeasibleProblem& pb) {
+  if (pb.clearance < 0) throw Error(ErrorCode::invalid_argument, "clearance must be >= 0, got " + to_string(pb.clearance));
+  Feasible out;
+  static_cast<FeasibleResult&>(out) = feasible_set(pb);
+  canonicalize(out.feasible);
+  out.clearance = pb.clearance;
+  return out;
 }
 
 Region canonical(Region r) {
@@ -95,6 +110,8 @@ void bind_types(pyb::module_& m) {
       .def("__bool__", [](const Region& r) { return !r.empty(); })
       .def("contains", [](const Region& r, const Point2& p) { return contains_point(r, p); }, "p"_a,
            "is p in the closed set (exact)?")
+      .def("to_json", [](const Region& r) { return dump(ifp_document(r)); },
+           "the CLI's `ifp` document {\"ifp\": REGION} of this region")
       .def("__repr__", [](const Region& r) {
         return "Region(" + std::to_string(r.faces.size()) + " faces, " + std::to_string(r.edges.size()) + " edges, " +
                std::to_string(r.points.size()) + " points)";
@@ -108,20 +125,24 @@ void bind_types(pyb::module_& m) {
       .def_readonly("crack_points", &Nfp::crack_points)
       .def("overlaps", [](const Nfp& n, const Point2& p) { return in_overlap_locus(n, p); }, "p"_a,
            "do the interiors of A and B+p overlap (p in the open overlap locus)?")
+      .def("to_json", [](const Nfp& n) { return dump(nfp_document(n)); }, "the CLI's `nfp` document (byte-identical)")
       .def("__repr__", [](const Nfp& n) {
         return "Nfp(" + std::to_string(n.closure.size()) + " closure faces, " + std::to_string(n.crack_edges.size()) +
                " crack edges, " + std::to_string(n.crack_points.size()) + " crack points)";
       });
 
-  pyb::class_<FeasibleResult>(m, "FeasibleResult",
-                              "Closed feasible set F (§1.4) and its bottom-left point (§1.5); see docs/formats.md.")
+  pyb::class_<Feasible>(m, "FeasibleResult",
+                        "Closed feasible set F (§1.4) and its bottom-left point (§1.5); see docs/formats.md.")
       .def_readonly("feasible", &FeasibleResult::feasible)
+      .def_readonly("clearance", &Feasible::clearance)
+      .def("to_json", [](const Feasible& r) { return dump(to_json(r, r.clearance)); },
+           "the CLI's `feasible` document (byte-identical)")
       .def_readonly("bottom_left", &FeasibleResult::bottom_left)
       .def_readonly("dimension", &FeasibleResult::dimension)
       .def_readonly("exact", &FeasibleResult::exact)
       .def_readonly("decided", &FeasibleResult::decided)
       .def_readonly("undecided_reason", &FeasibleResult::undecided_reason)
-      .def("__repr__", [](const FeasibleResult& r) {
+      .def("__repr__", [](const Feasible& r) {
         return std::string("FeasibleResult(bottom_left=") + (r.bottom_left ? point_text(*r.bottom_left) : "None") +
                ", dimension=" + std::to_string(r.dimension) + ", exact=" + (r.exact ? "True" : "False") +
                ", decided=" + (r.decided ? "True" : "False") + ")";
@@ -166,13 +187,17 @@ PACKORACLE_PY_BIND(geometry2d) {
   });
   m.def("_feasible", [](const Polygon& sheet, const std::vector<Polygon>& obstacles, const Polygon& moving,
                         const Rational& clearance) {
-    if (clearance < 0) throw Error(ErrorCode::invalid_argument, "clearance must be >= 0, got " + to_string(clearance));
     FeasibleProblem pb{sheet, obstacles, moving, clearance};
-    return released([&] {
-      FeasibleResult r = feasible_set(pb);
-      canonicalize(r.feasible);
-      return r;
-    });
+    return released([&] { return run_feasible(pb); });
+  });
+  // the CLI's problem reader (geometry2d_json.hpp): same keys, items and errors
+  m.def("_feasible_doc", [](const std::string& text, const std::string& numbers, const std::string& where) {
+    const FeasibleProblem pb = read_feasible_problem(parse_json_exact(text, where), model_of(numbers), where);
+    return released([&] { return run_feasible(pb); });
+  });
+  m.def("_feasible_file", [](const std::string& path, const std::string& numbers) {
+    const NumberModel model = model_of(numbers);
+    return released([&] { return run_feasible(read_feasible_problem(read_json_file(path), model, path)); });
   });
   m.def("_bottom_left", [](const Region& r) { return bottom_left_point(r); });
   // exact tools (booleans.hpp, predicates.hpp)

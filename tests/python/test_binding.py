@@ -233,3 +233,18 @@ def test_gil_is_released_during_kernels():
         t.join()
     assert elapsed > 0.05, "kernel too fast to observe (%.3f s)" % elapsed
     assert during > 1000, "the other thread was blocked: GIL held (%d ticks in %.3f s)" % (during, elapsed)
+
+
+def test_2d_documents_equal_the_cli_byte_for_byte():
+    cli = os.environ.get("PACKORACLE_CLI")
+    if not cli:
+        pytest.skip("PACKORACLE_CLI not set")
+    f = lambda n: os.path.join(CLI2D, n)
+    cases = [(["nfp", f("slot_fixed.json"), f("slot_moving.json")], po.nfp(f("slot_fixed.json"), f("slot_moving.json"))),
+             (["ifp", f("l_sheet.json"), f("l_part_translated.json")], po.ifp(f("l_sheet.json"), f("l_part_translated.json"))),
+             (["feasible", f("corridor_problem.json")], po.feasible(f("corridor_problem.json"))),
+             (["feasible", f("pocket_problem.json"), "--numbers", "binary64"],
+              po.feasible(f("pocket_problem.json"), numbers="binary64"))]
+    for args, result in cases:
+        out = subprocess.run([cli] + args, capture_output=True, text=True)
+        assert out.stdout == result.to_json(), args

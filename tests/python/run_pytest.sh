@@ -9,8 +9,12 @@ if ! ls "$moddir"/packoracle/_core*.so >/dev/null 2>&1; then
   exit 77
 fi
 profile="--hypothesis-profile=fixed"
-if [ "$1" = "--fresh-seed" ]; then
+fresh=0
+for a in "$@"; do
   shift
+  if [ "$a" = "--fresh-seed" ]; then fresh=1; else set -- "$@" "$a"; fi
+done
+if [ "$fresh" = 1 ]; then
   seed="${PACKORACLE_FRESH_SEED:-$(od -An -N4 -tu4 /dev/urandom | tr -d ' ')}"
   echo "PACKORACLE_FRESH_SEED=$seed (Hypothesis --hypothesis-seed=$seed, profile fresh)"
   profile="--hypothesis-profile=fresh --hypothesis-seed=$seed"

@@ -4,17 +4,20 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <unordered_map>
 
 #include "packoracle/certify2d.hpp"
 #include "packoracle/certify_json.hpp"
 #include "packoracle/emit_smt.hpp"
 #include "packoracle/layout_formats.hpp"
 #include "packoracle/svg.hpp"
+#include "src/cli/batch_list.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {
@@ -27,7 +30,8 @@ using certify::Verdict;
 
 struct CertOpts {
   std::string input, instance, layout, input_format = "auto", numbers = "decimal", touching = "allowed";
-  std::string spacing = "0", margin = "0", format = "json", svg, smt, batch, output = "-";
+  std::string spacing = "0", margin = "0", format = "json", svg, smt, batch, output = "-", shard;
+  bool resume = false;
   int jobs = 1, mpfr_bits = 256;
 };
 
@@ -95,71 +99,67 @@ OrderedJson error_doc(const Error& e) {
   return err;
 }
 
-ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
-  namespace fs = std::filesystem;
-  std::istringstream in(read_text_file(o.batch));
-  const fs::path base = o.batch == "-" ? fs::current_path() : fs::absolute(fs::path(o.batch)).parent_path();
-  struct Job {
-    std::string layout, instance, layout_abs, instance_abs;
+// One LIST entry's JSON Lines (one line per layout, or one error line) and its rank.
+struct EntryResult {
+  std::string text, summary;
+  int worst = 0;  // 0 ok, 1 undecided, 2 infeasible, 3 error
+};
+
+EntryResult certify_entry(const BatchEntry& j, const CertOpts& o, const certify::Options& co) {
+  EntryResult res;
+  auto error_line = [&](const Error& e) {
+    OrderedJson doc = OrderedJson::object();
+    doc["file"] = j.layout;
+    doc["error"] = error_doc(e);
+    res.text = doc.dump() + "\n";
   };
-  std::vector<Job> jobs;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    Job j;
-    if (!(ls >> j.layout) || j.layout[0] == '#') continue;
-    ls >> j.instance;
-    auto resolve = [&](const std::string& p) { return p.empty() || fs::path(p).is_absolute() ? p : (base / p).lexically_normal().string(); };
-    j.layout_abs = resolve(j.layout);
-    j.instance_abs = resolve(j.instance);
-    j.layout = escape_invalid_utf8(j.layout);  // echoed in "file": JSON needs UTF-8 (issue #14 item 6)
-    jobs.push_back(std::move(j));
+  try {
+    for (auto& [L, r] : run_one(j.layout_abs, j.instance_abs, o, co)) {
+      OrderedJson doc = OrderedJson::object();
+      doc["file"] = j.layout;
+      const OrderedJson rd = certify::to_json(r);
+      for (auto it = rd.begin(); it != rd.end(); ++it) doc[it.key()] = it.value();
+      res.text += doc.dump() + "\n";
+      const int w = r.verdict == Verdict::infeasible ? 2 : r.verdict == Verdict::undecided ? 1 : 0;
+      res.worst = std::max(res.worst, w);
+      res.summary += std::string(res.summary.empty() ? "" : ",") + certify::to_string(r.verdict);
+    }
+  } catch (const Error& e) {
+    error_line(e);
+    res.worst = exit_code_for(e.code()) == ExitCode::undecided ? 1 : 3;  // a limit is undecided (exit 4)
+    res.summary = std::string("error ") + to_string(e.code());
+  } catch (const std::bad_alloc&) {
+    error_line(Error(ErrorCode::resource_limit, "out of memory"));
+    res.worst = 1;
+    res.summary = "undecided (out of memory)";
+  } catch (const std::exception& e) {  // never let an exception escape a worker thread
+    error_line(Error(ErrorCode::internal, e.what()));
+    res.worst = 3;
+    res.summary = "internal error";
   }
-  std::vector<std::string> lines(jobs.size());
-  std::vector<int> worst(jobs.size(), 0);  // 0 ok, 1 undecided, 2 infeasible, 3 error
-  std::atomic<size_t> next{0}, done{0};
-  std::mutex err_mu;
+  return res;
+}
+
+// Certifies jobs on o.jobs threads; emit(k, result) is called in index order (k = 0, 1, ...) as
+// soon as results 0..k are all done, so a streamed output is always a prefix of the full one.
+void run_in_order(const std::vector<BatchEntry>& jobs, const CertOpts& o, const certify::Options& co,
+                  const std::function<void(size_t, EntryResult&)>& emit) {
+  std::vector<std::optional<EntryResult>> results(jobs.size());
+  std::atomic<size_t> next{0};
+  size_t done = 0, emitted = 0;
+  std::mutex mu;
   auto worker = [&] {
     for (size_t k; (k = next++) < jobs.size();) {
-      const Job& j = jobs[k];
-      std::string text, summary;
-      try {
-        for (auto& [L, r] : run_one(j.layout_abs, j.instance_abs, o, co)) {
-          OrderedJson doc = OrderedJson::object();
-          doc["file"] = j.layout;
-          const OrderedJson rd = certify::to_json(r);
-          for (auto it = rd.begin(); it != rd.end(); ++it) doc[it.key()] = it.value();
-          text += doc.dump() + "\n";
-          const int w = r.verdict == Verdict::infeasible ? 2 : r.verdict == Verdict::undecided ? 1 : 0;
-          worst[k] = std::max(worst[k], w);
-          summary += std::string(summary.empty() ? "" : ",") + certify::to_string(r.verdict);
-        }
-      } catch (const Error& e) {
-        OrderedJson doc = OrderedJson::object();
-        doc["file"] = j.layout;
-        doc["error"] = error_doc(e);
-        text = doc.dump() + "\n";
-        worst[k] = 3;
-        summary = std::string("error ") + to_string(e.code());
-      } catch (const std::bad_alloc&) {
-        OrderedJson doc = OrderedJson::object();
-        doc["file"] = j.layout;
-        doc["error"] = error_doc(Error(ErrorCode::resource_limit, "out of memory"));
-        text = doc.dump() + "\n";
-        worst[k] = 1;
-        summary = "undecided (out of memory)";
-      } catch (const std::exception& e) {  // never let an exception escape a worker thread
-        OrderedJson doc = OrderedJson::object();
-        doc["file"] = j.layout;
-        doc["error"] = error_doc(Error(ErrorCode::internal, e.what()));
-        text = doc.dump() + "\n";
-        worst[k] = 3;
-        summary = "internal error";
+      EntryResult r = certify_entry(jobs[k], o, co);
+      std::lock_guard<std::mutex> g(mu);
+      std::cerr << "certify: [" << ++done << "/" << jobs.size() << "] " << escape_for_display(jobs[k].layout) << ": "
+                << escape_for_display(r.summary) << "\n";
+      results[k] = std::move(r);
+      for (; emitted < jobs.size() && results[emitted]; ++emitted) {
+        emit(emitted, *results[emitted]);
+        results[emitted]->text.clear();
+        results[emitted]->text.shrink_to_fit();
       }
-      lines[k] = std::move(text);
-      const size_t d = ++done;
-      std::lock_guard<std::mutex> g(err_mu);
-      std::cerr << "certify: [" << d << "/" << jobs.size() << "] " << escape_for_display(j.layout) << ": " << escape_for_display(summary) << "\n";
     }
   };
   const int nthreads = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<size_t>(1, jobs.size()))));
@@ -167,11 +167,99 @@ ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
   for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  std::string all;
-  for (const std::string& l : lines) all += l;
-  write_text_file(o.output, all);
-  const int w = jobs.empty() ? 0 : *std::max_element(worst.begin(), worst.end());
+}
+
+ExitCode exit_for_worst(int w) {
   return w == 3 ? ExitCode::invalid_input : w == 2 ? ExitCode::negative : w == 1 ? ExitCode::undecided : ExitCode::ok;
+}
+
+std::vector<BatchEntry> batch_jobs(const CertOpts& o) {
+  std::vector<BatchEntry> jobs = read_batch_list(o.batch);
+  if (!o.shard.empty()) jobs = select_shard(std::move(jobs), parse_shard(o.shard));
+  return jobs;
+}
+
+ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
+  const std::vector<BatchEntry> jobs = batch_jobs(o);
+  std::string all;
+  int worst = 0;
+  run_in_order(jobs, o, co, [&](size_t, EntryResult& r) {
+    all += r.text;
+    worst = std::max(worst, r.worst);
+  });
+  write_text_file(o.output, all);
+  return exit_for_worst(worst);
+}
+
+// --resume (issue #9): the results already in OUTPUT are kept, the rest is certified and appended
+// as it is done, so a killed run leaves a file the next --resume continues. The last entry found
+// in OUTPUT is certified again (its write may have been cut); a partial last line is dropped.
+ExitCode run_batch_resume(const CertOpts& o, const certify::Options& co) {
+  namespace fs = std::filesystem;
+  if (o.output == "-") throw Error(ErrorCode::invalid_argument, "--resume needs -o FILE (the results it continues)");
+  const std::vector<BatchEntry> jobs = batch_jobs(o);
+  require_distinct(jobs, o.batch);
+  std::vector<ResultGroup> kept;
+  std::error_code ec;
+  if (fs::exists(o.output, ec)) {
+    kept = read_result_groups(read_text_file(o.output), o.output, true);
+    if (!kept.empty()) kept.pop_back();
+  }
+  std::unordered_map<std::string, size_t> index;
+  for (size_t k = 0; k < jobs.size(); ++k) index.emplace(jobs[k].layout, k);
+  std::vector<std::optional<size_t>> have(jobs.size());
+  for (size_t g = 0; g < kept.size(); ++g) {
+    const auto it = index.find(kept[g].file);
+    if (it == index.end())
+      throw Error(ErrorCode::invalid_argument, o.output + " has a result for '" + kept[g].file + "', which is not in this batch (" + o.batch +
+                                                   (o.shard.empty() ? "" : ", shard " + o.shard) + ")");
+    if (have[it->second]) throw Error(ErrorCode::invalid_argument, o.output + " has two results for '" + kept[g].file + "'");
+    have[it->second] = g;
+  }
+  // the kept results, in their order, are rewritten only if they are not a prefix of the batch
+  bool prefix = true;
+  for (size_t g = 0; g < kept.size(); ++g) prefix = prefix && have[g] == g;
+  std::string kept_text;
+  int worst = 0;
+  for (const ResultGroup& g : kept) {
+    kept_text += g.text;
+    worst = std::max(worst, g.worst);
+  }
+  {
+    std::ofstream f(o.output, std::ios::binary | std::ios::trunc);
+    f << kept_text;
+    if (!f) throw Error(ErrorCode::io_error, "cannot write '" + o.output + "'");
+  }
+  std::vector<BatchEntry> todo;
+  std::vector<size_t> todo_index;
+  for (size_t k = 0; k < jobs.size(); ++k)
+    if (!have[k]) {
+      todo.push_back(jobs[k]);
+      todo_index.push_back(k);
+    }
+  std::cerr << "certify: --resume: " << kept.size() << " of " << jobs.size() << " inputs already in " << escape_for_display(o.output) << "\n";
+  std::ofstream out(o.output, std::ios::binary | std::ios::app);
+  std::vector<std::string> fresh(jobs.size());
+  run_in_order(todo, o, co, [&](size_t t, EntryResult& r) {  // runs in a worker: must not throw
+    const std::string shown = escape_for_display(r.text);
+    out << shown << std::flush;
+    if (!prefix) fresh[todo_index[t]] = shown;
+    worst = std::max(worst, r.worst);
+  });
+  out.close();
+  if (!out) throw Error(ErrorCode::io_error, "error writing '" + o.output + "'");
+  if (!prefix) {  // results of an older run in another order: write the batch's order (atomically)
+    std::string all;
+    for (size_t k = 0; k < jobs.size(); ++k) all += have[k] ? kept[*have[k]].text : fresh[k];
+    const std::string tmp = o.output + ".resume-tmp";
+    {
+      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+      f << all;
+      if (!f) throw Error(ErrorCode::io_error, "cannot write '" + tmp + "'");
+    }
+    fs::rename(tmp, o.output);
+  }
+  return exit_for_worst(worst);
 }
 
 }  // namespace
@@ -193,6 +281,8 @@ void add_certify_command(CLI::App& app, Runner& runner) {
   sub->add_option("--svg", o->svg, "write the layout with violations highlighted to this SVG file");
   sub->add_option("--emit-smt", o->smt, "write an SMT-LIB encoding of the placed polygons to this file");
   sub->add_option("--batch", o->batch, "list file: one 'layout [instance]' per line; writes JSON Lines in input order");
+  sub->add_option("--shard", o->shard, "I/N: certify only the LIST entries k with k mod N = I (k counts entries from 0; docs/distributed.md)");
+  sub->add_flag("--resume", o->resume, "keep the results already in -o FILE, certify the rest, append each as it is done");
   sub->add_option("--jobs", o->jobs, "threads for --batch (output is byte-identical to --jobs 1)")->check(CLI::Range(1, 256));
   sub->add_option("--mpfr-bits", o->mpfr_bits, "precision of the cos/sin enclosures for angles that are not multiples of 90 (default 256)")
       ->check(CLI::Range(64, 100000));
@@ -209,8 +299,9 @@ void add_certify_command(CLI::App& app, Runner& runner) {
       if (!o->batch.empty()) {
         if (!o->input.empty()) throw Error(ErrorCode::invalid_argument, "give either LAYOUT or --batch, not both");
         if (!o->svg.empty() || !o->smt.empty()) throw Error(ErrorCode::invalid_argument, "--svg/--emit-smt need a single layout, not --batch");
-        return run_batch(*o, co);
+        return o->resume ? run_batch_resume(*o, co) : run_batch(*o, co);
       }
+      if (!o->shard.empty() || o->resume) throw Error(ErrorCode::invalid_argument, "--shard and --resume need --batch LIST");
       if (o->input.empty()) throw Error(ErrorCode::invalid_argument, "certify needs LAYOUT or --batch LIST");
       auto results = run_one(o->input, o->instance, *o, co);
       if ((!o->svg.empty() || !o->smt.empty()) && results.size() != 1)

@@ -28,6 +28,8 @@ void add_geometry2d_commands(CLI::App& app, Runner& runner);  // nfp, ifp, feasi
 void add_certify_command(CLI::App& app, Runner& runner);      // certify (cmd_certify.cpp)
 void add_geometry3d_commands(CLI::App& app, Runner& runner);  // mesh-check, proxy-check, heightmap-check, certify3d (cmd_mesh.cpp)
 void add_certify3d_command(CLI::App& app, Runner& runner);    // certify3d (cmd_certify3d.cpp)
+void add_serve_command(CLI::App& app, Runner& runner);        // serve (cmd_serve.cpp, issue #9)
+void add_merge_command(CLI::App& app, Runner& runner);        // merge (cmd_merge.cpp, issue #9)
 // Each is defined exactly once in its cmd_*.cpp and linked normally (no weak stubs, issue #14):
 // a missing file is a link error, never a binary without the subcommand.
 

@@ -9,7 +9,9 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/mman.h>
 #include <sys/socket.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -267,7 +269,12 @@ Invocation translate(const std::string& line, const Json& req, CLI::App& root) {
   return inv;
 }
 
-// ---- running one invocation as a child process ----------------------------------------------
+// ---- running one invocation -------------------------------------------------------------------
+// Each --jobs slot owns a worker: a fresh single-threaded packoracle process (exec'd with the
+// hidden `serve --worker-fd`). Per request the worker forks, and the child enters the CLI's own
+// main() with the request's argv, stdout/stderr on memory files, in the request's directory: a
+// process exactly like `packoracle ARGV` run there, without paying an exec per request. A fork of
+// a single-threaded process is safe; the multithreaded server itself only ever fork+execs.
 struct Outcome {
   int exit = 0;
   std::string out, err;
@@ -275,7 +282,7 @@ struct Outcome {
 
 struct ServerConfig {
   std::string self_exe;
-  double time_limit = 0;    // per request, s (0 = none)
+  double time_limit = 0;     // per request, s (0 = none)
   long memory_limit_mb = 0;  // per request address space (0 = none)
 };
 
@@ -286,20 +293,89 @@ std::string time_limit_text(double s) {
   return t.str();
 }
 
-void write_files(const std::string& dir, const Invocation& inv) {
-  for (auto& [name, bytes] : inv.files) {
-    std::ofstream f(dir + "/" + name, std::ios::binary);
-    f << bytes;
-    if (!f) throw Error(ErrorCode::io_error, "serve: cannot write the inline file '" + name + "'");
+// framing between server and worker: u32 length-prefixed strings
+void put_u32(std::string& b, uint32_t v) { b.append(reinterpret_cast<const char*>(&v), 4); }
+void put_str(std::string& b, const std::string& s) {
+  put_u32(b, static_cast<uint32_t>(s.size()));
+  b += s;
+}
+bool write_all(int fd, const char* p, size_t n) {
+  while (n > 0) {
+    const ssize_t w = send(fd, p, n, MSG_NOSIGNAL);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<size_t>(w);
   }
+  return true;
+}
+bool read_exact(int fd, char* p, size_t n) {
+  while (n > 0) {
+    const ssize_t r = read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<size_t>(r);
+  }
+  return true;
+}
+bool send_message(int fd, const std::string& payload) {
+  std::string b;
+  put_str(b, payload);
+  return write_all(fd, b.data(), b.size());
+}
+bool receive_message(int fd, std::string& payload) {
+  uint32_t n = 0;
+  if (!read_exact(fd, reinterpret_cast<char*>(&n), 4)) return false;
+  payload.assign(n, '\0');
+  return read_exact(fd, payload.data(), n);
+}
+struct Unpacker {
+  const std::string& s;
+  size_t p = 0;
+  uint32_t u32() {
+    if (p + 4 > s.size()) throw Error(ErrorCode::internal, "serve: truncated worker message");
+    uint32_t v;
+    std::memcpy(&v, s.data() + p, 4);
+    p += 4;
+    return v;
+  }
+  std::string str() {
+    const uint32_t n = u32();
+    if (p + n > s.size()) throw Error(ErrorCode::internal, "serve: truncated worker message");
+    std::string r = s.substr(p, n);
+    p += n;
+    return r;
+  }
+};
+
+std::string read_memfd(int fd) {
+  std::string s;
+  lseek(fd, 0, SEEK_SET);
+  char buf[65536];
+  for (ssize_t n; (n = read(fd, buf, sizeof buf)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    s.append(buf, static_cast<size_t>(n));
+  }
+  return s;
 }
 
-Outcome run_child(const Invocation& inv, const ServerConfig& cfg) {
+}  // namespace
+}  // namespace packoracle::cli
+
+int main(int argc, char** argv);  // the CLI's entry point (main.cpp), entered by request processes
+
+namespace packoracle::cli {
+namespace {
+
+// Worker side: runs one request (argv after the program name) and waits for it, at most until
+// limit + grace; never throws past its own errors (they become the response).
+Outcome execute(const std::vector<std::string>& argv_in, const std::vector<std::pair<std::string, std::string>>& files,
+                double limit, const ServerConfig& cfg) {
   namespace fs = std::filesystem;
-  double limit = cfg.time_limit;
-  if (inv.time_limit > 0 && (limit == 0 || inv.time_limit < limit)) limit = inv.time_limit;
   std::string dir;
-  if (!inv.files.empty()) {
+  if (!files.empty()) {
     std::string tmpl = (fs::temp_directory_path() / "packoracle-serve-XXXXXX").string();
     if (mkdtemp(tmpl.data()) == nullptr) throw Error(ErrorCode::io_error, "serve: cannot create a request directory");
     dir = tmpl;
@@ -311,90 +387,84 @@ Outcome run_child(const Invocation& inv, const ServerConfig& cfg) {
       if (!d.empty()) std::filesystem::remove_all(d, ec);
     }
   } cleanup{dir};
-  if (!dir.empty()) write_files(dir, inv);
-  // argv: the global --time-limit makes the CLI's own watchdog answer (the CLI's document)
+  for (auto& [name, bytes] : files) {
+    std::ofstream f(dir + "/" + name, std::ios::binary);
+    f << bytes;
+    if (!f) throw Error(ErrorCode::io_error, "serve: cannot write the inline file '" + name + "'");
+  }
   std::vector<std::string> args{cfg.self_exe};
-  if (limit > 0) {
+  if (limit > 0) {  // the CLI's own watchdog answers (the CLI's document); the kill below is a backstop
     args.push_back("--time-limit");
     args.push_back(time_limit_text(limit));
   }
-  args.insert(args.end(), inv.argv.begin(), inv.argv.end());
+  args.insert(args.end(), argv_in.begin(), argv_in.end());
   std::vector<char*> cargv;
   for (auto& a : args) cargv.push_back(a.data());
   cargv.push_back(nullptr);
-  int outp[2], errp[2];
-  if (pipe2(outp, O_CLOEXEC) != 0) throw Error(ErrorCode::resource_limit, "serve: out of file descriptors");
-  if (pipe2(errp, O_CLOEXEC) != 0) {
-    close(outp[0]);
-    close(outp[1]);
+  const int out = memfd_create("packoracle-stdout", MFD_CLOEXEC), err = memfd_create("packoracle-stderr", MFD_CLOEXEC);
+  if (out < 0 || err < 0) {
+    if (out >= 0) close(out);
+    if (err >= 0) close(err);
     throw Error(ErrorCode::resource_limit, "serve: out of file descriptors");
   }
-  const rlim_t mem = cfg.memory_limit_mb > 0 ? static_cast<rlim_t>(cfg.memory_limit_mb) << 20 : 0;
-  const char* cdir = dir.empty() ? nullptr : dir.c_str();
   const pid_t pid = fork();
-  if (pid == 0) {  // child: async-signal-safe calls only, then exec
+  if (pid == 0) {
     setpgid(0, 0);
+    signal(SIGPIPE, SIG_DFL);
     const int devnull = open("/dev/null", O_RDONLY);
     if (devnull >= 0) dup2(devnull, 0);
-    dup2(outp[1], 1);
-    dup2(errp[1], 2);
-    if (cdir != nullptr && chdir(cdir) != 0) _exit(127);
-    if (mem > 0) {
-      struct rlimit rl{mem, mem};
+    dup2(out, 1);
+    dup2(err, 2);
+    if (!dir.empty() && chdir(dir.c_str()) != 0) _exit(127);
+    if (cfg.memory_limit_mb > 0) {
+      const rlim_t m = static_cast<rlim_t>(cfg.memory_limit_mb) << 20;
+      struct rlimit rl{m, m};
       setrlimit(RLIMIT_AS, &rl);
     }
-    execv(cargv[0], cargv.data());
-    _exit(127);
+    const int rc = ::main(static_cast<int>(args.size()), cargv.data());
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    _exit(rc);
   }
-  close(outp[1]);
-  close(errp[1]);
   if (pid < 0) {
-    close(outp[0]);
-    close(errp[0]);
+    close(out);
+    close(err);
     throw Error(ErrorCode::resource_limit, "serve: cannot start a process for the request");
   }
-  Outcome oc;
-  const auto start = std::chrono::steady_clock::now();
   const bool timed = limit > 0 && limit <= 1e9;
-  const auto deadline = start + std::chrono::milliseconds(timed ? static_cast<long long>(std::ceil((limit + kBackstopGrace) * 1e3)) : 0);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(timed ? static_cast<long long>(std::ceil((limit + kBackstopGrace) * 1e3)) : 0);
   bool killed = false;
-  pollfd fds[2] = {{outp[0], POLLIN, 0}, {errp[0], POLLIN, 0}};
-  int open_fds = 2;
-  char buf[65536];
-  while (open_fds > 0) {
-    int wait_ms = -1;
-    if (timed && !killed) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
-      wait_ms = static_cast<int>(std::max<long long>(0, std::min<long long>(left, 1 << 30)));
-    }
-    const int r = poll(fds, 2, wait_ms);
-    if (r == 0) {  // past the deadline: the watchdog did not end the process
-      kill(-pid, SIGKILL);
-      kill(pid, SIGKILL);
-      killed = true;
-      continue;
-    }
-    if (r < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (int k = 0; k < 2; ++k) {
-      if (fds[k].fd < 0 || fds[k].revents == 0) continue;
-      const ssize_t n = read(fds[k].fd, buf, sizeof buf);
-      if (n > 0) {
-        (k == 0 ? oc.out : oc.err).append(buf, static_cast<size_t>(n));
-      } else if (n == 0 || errno != EINTR) {
-        close(fds[k].fd);
-        fds[k].fd = -1;
-        --open_fds;
+  int status = 0;
+  const int pfd = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
+  for (;;) {
+    const pid_t w = waitpid(pid, &status, timed ? WNOHANG : 0);
+    if (w == pid) break;
+    if (w < 0 && errno != EINTR) break;
+    if (timed && w == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now >= deadline && !killed) {
+        kill(-pid, SIGKILL);
+        kill(pid, SIGKILL);
+        killed = true;
+      }
+      const long long left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count();
+      const int ms = killed ? 100 : static_cast<int>(std::max<long long>(1, std::min<long long>(left, 1 << 30)));
+      if (pfd >= 0) {
+        pollfd p{pfd, POLLIN, 0};
+        poll(&p, 1, ms);
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::min(ms, 2)));
       }
     }
   }
-  for (auto& f : fds)
-    if (f.fd >= 0) close(f.fd);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  if (pfd >= 0) close(pfd);
+  Outcome oc;
+  oc.out = read_memfd(out);
+  oc.err = read_memfd(err);
+  close(out);
+  close(err);
   if (killed) {
     const Error e(ErrorCode::resource_limit, "time limit of " + std::to_string(limit) + " s reached (the server stopped the request)");
     OrderedJson doc = OrderedJson::object();
@@ -404,8 +474,6 @@ Outcome run_child(const Invocation& inv, const ServerConfig& cfg) {
   }
   if (WIFEXITED(status)) {
     oc.exit = WEXITSTATUS(status);
-    if (oc.exit == 127 && oc.out.empty() && oc.err.empty())
-      throw Error(ErrorCode::internal, "serve: cannot run " + cfg.self_exe);
     return oc;
   }
   const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
@@ -414,6 +482,118 @@ Outcome run_child(const Invocation& inv, const ServerConfig& cfg) {
                          : Error(ErrorCode::internal, "the request's process ended on signal " + std::to_string(sig) + " (" + strsignal(sig) + ")");
   return {static_cast<int>(exit_code_for(e.code())), error_document_text(e), oc.err + error_stderr_text(e)};
 }
+
+std::string pack_outcome(const Outcome& oc) {
+  std::string b;
+  put_u32(b, static_cast<uint32_t>(oc.exit));
+  put_str(b, oc.out);
+  put_str(b, oc.err);
+  return b;
+}
+
+// The worker loop (`serve --worker-fd FD`): one request at a time until the server closes FD.
+ExitCode run_worker(int fd, const ServerConfig& cfg) {
+  for (std::string msg; receive_message(fd, msg);) {
+    Outcome oc;
+    try {
+      Unpacker u{msg};
+      std::vector<std::string> argv(u.u32());
+      for (auto& a : argv) a = u.str();
+      std::vector<std::pair<std::string, std::string>> files(u.u32());
+      for (auto& f : files) {
+        f.first = u.str();
+        f.second = u.str();
+      }
+      const std::string limit = u.str();
+      oc = execute(argv, files, limit.empty() ? 0 : std::stod(limit), cfg);
+    } catch (const Error& e) {
+      oc = {static_cast<int>(exit_code_for(e.code())), error_document_text(e), error_stderr_text(e)};
+    } catch (const std::exception& e) {
+      const Error x(ErrorCode::internal, e.what());
+      oc = {static_cast<int>(ExitCode::internal), error_document_text(x), error_stderr_text(x)};
+    }
+    if (!send_message(fd, pack_outcome(oc))) break;
+  }
+  return ExitCode::ok;
+}
+
+// Server side: one worker process per --jobs slot, restarted if it dies.
+class WorkerHandle {
+ public:
+  explicit WorkerHandle(const ServerConfig& cfg) : cfg_(cfg) {}
+  ~WorkerHandle() { stop(); }
+  Outcome run(const Invocation& inv) {
+    double limit = cfg_.time_limit;
+    if (inv.time_limit > 0 && (limit == 0 || inv.time_limit < limit)) limit = inv.time_limit;
+    std::string msg;
+    put_u32(msg, static_cast<uint32_t>(inv.argv.size()));
+    for (const auto& a : inv.argv) put_str(msg, a);
+    put_u32(msg, static_cast<uint32_t>(inv.files.size()));
+    for (const auto& [name, bytes] : inv.files) {
+      put_str(msg, name);
+      put_str(msg, bytes);
+    }
+    put_str(msg, limit > 0 ? time_limit_text(limit) : "");
+    for (int attempt = 0; attempt < 2; ++attempt) {  // a dead worker is restarted once
+      if (fd_ < 0) start();
+      std::string reply;
+      if (send_message(fd_, msg) && receive_message(fd_, reply)) {
+        Unpacker u{reply};
+        Outcome oc;
+        oc.exit = static_cast<int>(u.u32());
+        oc.out = u.str();
+        oc.err = u.str();
+        return oc;
+      }
+      stop();
+    }
+    throw Error(ErrorCode::internal, "serve: the worker process for this request died");
+  }
+
+ private:
+  void start() {
+    int sv[2];
+    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) throw Error(ErrorCode::resource_limit, "serve: cannot create a worker");
+    std::vector<std::string> args{cfg_.self_exe, "serve", "--worker-fd", "3"};
+    if (cfg_.memory_limit_mb > 0) {
+      args.push_back("--request-memory-limit");
+      args.push_back(std::to_string(cfg_.memory_limit_mb));
+    }
+    std::vector<char*> cargv;
+    for (auto& a : args) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid == 0) {  // multithreaded parent: async-signal-safe calls only, then exec
+      const int devnull = open("/dev/null", O_RDWR);
+      dup2(devnull, 0);
+      dup2(devnull, 1);
+      dup2(sv[1], 3);
+      signal(SIGPIPE, SIG_DFL);
+      execv(cargv[0], cargv.data());
+      _exit(127);
+    }
+    close(sv[1]);
+    if (pid < 0) {
+      close(sv[0]);
+      throw Error(ErrorCode::resource_limit, "serve: cannot start a worker process");
+    }
+    fd_ = sv[0];
+    pid_ = pid;
+  }
+  void stop() {
+    if (fd_ >= 0) close(fd_);
+    fd_ = -1;
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      while (waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+      }
+    }
+    pid_ = -1;
+  }
+  const ServerConfig& cfg_;
+  int fd_ = -1;
+  pid_t pid_ = -1;
+};
 
 // ---- responses --------------------------------------------------------------------------------
 std::string json_string(const std::string& s) {
@@ -430,7 +610,7 @@ Outcome error_outcome(const Error& e) {
 }
 
 // The whole life of one request line: never throws.
-std::string handle(const std::string& raw_line, CLI::App& root, const ServerConfig& cfg) {
+std::string handle(const std::string& raw_line, CLI::App& root, WorkerHandle& worker) {
   std::string line = raw_line;
   if (!line.empty() && line.back() == '\r') line.pop_back();
   std::string id = "null";
@@ -440,7 +620,7 @@ std::string handle(const std::string& raw_line, CLI::App& root, const ServerConf
     if (!req.is_object()) throw Error(ErrorCode::wrong_type, "request must be a JSON object");
     for (auto& [k, sp] : object_members(line, {skip_ws(line, 0), line.size()}))
       if (k == "id") id = text_of(line, sp);
-    return response_line(id, run_child(translate(line, req, root), cfg));
+    return response_line(id, worker.run(translate(line, req, root)));
   } catch (const Error& e) {
     return response_line(id, error_outcome(e));
   } catch (const std::bad_alloc&) {
@@ -552,6 +732,7 @@ class Server {
     submit(c, std::move(line));
   }
   void work() {
+    WorkerHandle worker(cfg_);
     for (;;) {
       Task t;
       {
@@ -562,7 +743,7 @@ class Server {
         queue_.pop_front();
         space_.notify_one();
       }
-      t.conn->write_line(handle(t.line, root_, cfg_));
+      t.conn->write_line(handle(t.line, root_, worker));
       t.conn->finished();
     }
   }
@@ -628,6 +809,7 @@ void add_serve_command(CLI::App& app, Runner& runner) {
     std::string listen, time_limit;
     int jobs = 1;
     long memory_mb = 0;
+    int worker_fd = -1;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("serve", "Answer JSON requests, one per line, with the CLI's documents (docs/serve.md)");
@@ -635,6 +817,7 @@ void add_serve_command(CLI::App& app, Runner& runner) {
   sub->add_option("--jobs", o->jobs, "requests run at once (responses come in completion order)")->check(CLI::Range(1, 256));
   sub->add_option("--request-time-limit", o->time_limit, "SECONDS per request: past it the response is undecided (exit 4)");
   sub->add_option("--request-memory-limit", o->memory_mb, "MiB of address space per request (0 = none)")->check(CLI::Range(0L, 1L << 30));
+  sub->add_option("--worker-fd", o->worker_fd, "internal: run as a request worker on this socket")->group("");
   CLI::App* root = &app;
   sub->callback([o, root, &runner] {
     runner.action = [o, root]() -> ExitCode {
@@ -648,6 +831,7 @@ void add_serve_command(CLI::App& app, Runner& runner) {
         cfg.time_limit = to_double(q);
       }
       cfg.memory_limit_mb = o->memory_mb;
+      if (o->worker_fd >= 0) return run_worker(o->worker_fd, cfg);
       signal(SIGPIPE, SIG_IGN);
       Server server(*root, cfg, o->jobs);
       if (!o->listen.empty()) serve_tcp(server, o->listen);

@@ -5,7 +5,7 @@
 # missing and duplicated results are typed errors (exit 3). The shard rule is checked against awk.
 # Usage: test_shards.sh BINARY [DATA]    (skips with 77 when the corpus or GNU parallel is missing)
 set -u
-BIN="$1"; DATA="${2:-${PACKORACLE_DATA:-$(dirname "$0")/../../../shared/data}}"
+BIN="$1"; DATA="${PACKORACLE_DATA:-${2:-$(dirname "$0")/../../../shared/data}}"
 HERE="$(cd "$(dirname "$0")" && pwd)"
 S="$DATA/esicup/solutions"
 [ -f "$S/exact_check.csv" ] || { echo "SKIP: $S/exact_check.csv not found (set PACKORACLE_DATA)"; exit 77; }

@@ -39,7 +39,15 @@ def run(binary, data):
     except ImportError as e:
         raise Skip("dask / distributed not installed: %s" % e)
     from distributed import Client, LocalCluster
-    from packoracle.dask import certify_batch
+    try:
+        from packoracle.dask import certify_batch
+    except ImportError:  # a packoracle package without dask.py (or its extension) first on sys.path
+        import importlib.util
+        spec = importlib.util.spec_from_file_location(
+            "packoracle_dask", os.path.join(HERE, "..", "..", "python", "packoracle", "dask.py"))
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+        certify_batch = mod.certify_batch
 
     with tempfile.TemporaryDirectory(prefix="packoracle-dask-") as d:
         lst, n = corpus_list(data, d)

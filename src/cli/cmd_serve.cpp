@@ -192,9 +192,8 @@ Invocation translate(const std::string& line, const Json& req, CLI::App& root) {
   if (sub == nullptr) throw Error(ErrorCode::invalid_argument, "unknown command '" + command + "'");
   const Json& args = require(req, "args", "request");
   if (!args.is_object()) throw Error(ErrorCode::wrong_type, "request.args must be an object");
-  const Span whole{0, line.size()};
   Span args_span, files_span;
-  for (auto& [k, sp] : object_members(line, {skip_ws(line, 0), whole.e})) {
+  for (auto& [k, sp] : object_members(line, {skip_ws(line, 0), line.size()})) {
     if (k == "args") args_span = sp;
     if (k == "files") files_span = sp;
   }

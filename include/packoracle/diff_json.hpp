@@ -1,0 +1,13 @@
+// packoracle/diff_json.hpp — the JSON writer of diff2d::DiffResult (issue #8, docs/diff.md).
+// Number model: exact "p/q" strings, a double beside each area (display only).
+#pragma once
+#include "packoracle/diff2d.hpp"
+#include "packoracle/json_io.hpp"
+
+namespace packoracle {
+
+// {"equal", "false_free": {"region", "area", "area_double", "witness", "evidence"}, "false_blocked": {...},
+//  "lost": {"edges", "points"}, "interpretation"} — the body of {"diff": ...}.
+OrderedJson to_json(const diff2d::DiffResult& r, const char* evidence_key_free, const char* evidence_key_blocked);
+
+}  // namespace packoracle

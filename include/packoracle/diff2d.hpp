@@ -85,4 +85,32 @@ Candidate clipper1_nfp(const Polygon& fixed, const Polygon& moving, const Ration
 std::optional<Point2> outside_neighbourhood(const Region& region, const std::vector<Segment2>& segments,
                                             const Rational& tol);
 
+// `diff layout` (issue #8 item 4): replay a placement sequence. Part k is the placed polygon P_k;
+// its moving shape is B_k = P_k − c_k and its position c_k = the lower corner of P_k's bounding box
+// (the reference point). F_k = the exact closed feasible set of B_k on the sheet with obstacles
+// P_0 .. P_{k−1} (the packer's own earlier placements, feasible_set, σ = 0).
+struct LayoutStep {
+  Point2 position;                       // c_k
+  bool in_feasible = false;              // c_k ∈ F_k (closed)
+  int position_dimension = -1;           // local dimension of F_k at c_k (2, 1, 0), -1 if not in F_k
+  bool outside_sheet = false;            // P_k ⊄ sheet (outer ring or a hole violated)
+  std::vector<size_t> overlaps;          // earlier parts j with int P_j ∩ int P_k ≠ ∅
+  Rational overlap_area = 0;             // Σ_j area(P_j ∩ P_k) over those
+  std::optional<Rational> distance2;     // squared distance from c_k to F_k when c_k ∉ F_k (nullopt: F_k = ∅)
+  std::optional<Point2> bottom_left;     // p* of F_k
+  int bottom_left_dimension = -1;        // dimension of the part of F_k p* lies in
+  bool is_bottom_left = false;           // c_k == p*
+  std::optional<Point2> displacement;    // c_k − p*
+};
+struct LayoutDiff {
+  std::vector<LayoutStep> steps;
+  size_t steps_outside_f = 0, steps_not_bottom_left = 0;
+  Rational sheet_area = 0, layout_area = 0;  // area(sheet), area(∪ P_k)
+  // the exact rule replayed on the same sequence (same rotations): each B_k at the exact p* of its
+  // F given the EXACT earlier placements; parts whose F is empty are skipped
+  std::vector<std::optional<Point2>> exact_positions;
+  Rational exact_placed_area = 0;            // area(∪ exact placements) (interior-disjoint: Σ)
+};
+LayoutDiff diff_layout(const Polygon& sheet, const std::vector<Polygon>& placed);
+
 }  // namespace packoracle::diff2d

@@ -10,4 +10,9 @@ namespace packoracle {
 //  "lost": {"edges", "points"}, "interpretation"} — the body of {"diff": ...}.
 OrderedJson to_json(const diff2d::DiffResult& r, const char* evidence_key_free, const char* evidence_key_blocked);
 
+// {"steps": [...], "summary": {...}, "exact_rule": {...}} — the body of {"diff_layout": ...}.
+OrderedJson to_json(const diff2d::LayoutDiff& d);
+// One line per step plus a summary (the text of `diff layout --format text`).
+std::string to_text(const diff2d::LayoutDiff& d);
+
 }  // namespace packoracle

@@ -229,3 +229,48 @@ TEST_CASE("outside_neighbourhood: a region within the tol-box of the boundary, a
   REQUIRE(v);
   CHECK((v->x > Q("10.005") || v->x < Q("-0.005")));
 }
+
+TEST_CASE("diff layout: 2nd part off the bottom-left point, 3rd overlapping (hand-derived)", "[diff][layout]") {
+  // Sheet [0,10]², unit squares at (0,0), (3,2), (7/2,2). Step 1: F = [0,9]² minus the open
+  // (−1,1)², p* = (1,0), displacement (2,2), in a face. Step 2 overlaps part 1 in [7/2,4]×[2,3]
+  // (area 1/2); the nearest point of F is 1/2 away (the right wall of (2,4)×(1,3)): distance² 1/4.
+  // The exact rule on the same sequence places them at (0,0), (1,0), (2,0): U = 3/100.
+  const Polygon sheet = rect(0, 0, 10, 10);
+  const Polygon sq = rect(0, 0, 1, 1);
+  const std::vector<Polygon> placed{sq, translated(sq, P(3, 2)), translated(sq, P("3.5", "2"))};
+  const LayoutDiff d = diff_layout(sheet, placed);
+  REQUIRE(d.steps.size() == 3);
+  CHECK(d.steps[0].in_feasible);
+  CHECK(d.steps[0].is_bottom_left);
+  CHECK(d.steps[1].in_feasible);
+  CHECK(d.steps[1].position_dimension == 2);
+  CHECK_FALSE(d.steps[1].is_bottom_left);
+  CHECK(d.steps[1].bottom_left == P(1, 0));
+  CHECK(d.steps[1].bottom_left_dimension == 2);
+  CHECK(d.steps[1].displacement == P(2, 2));
+  CHECK_FALSE(d.steps[2].in_feasible);
+  CHECK_FALSE(d.steps[2].outside_sheet);
+  CHECK(d.steps[2].overlaps == std::vector<size_t>{1});
+  CHECK(d.steps[2].overlap_area == Q("1/2"));
+  REQUIRE(d.steps[2].distance2);
+  CHECK(*d.steps[2].distance2 == Q("1/4"));
+  CHECK(d.steps[2].bottom_left == P(1, 0));
+  CHECK(d.steps_outside_f == 1);
+  CHECK(d.steps_not_bottom_left == 2);
+  REQUIRE(d.exact_positions.size() == 3);
+  CHECK(d.exact_positions[2] == P(2, 0));
+  CHECK(d.exact_placed_area / d.sheet_area == Q("3/100"));
+}
+
+TEST_CASE("diff layout: an exact-width slot position is in F (dimension 1)", "[diff][layout]") {
+  // sheet [0,3]×[0,2]; part 1 = [0,1]×[0,2], part 2 = [2,3]×[0,2]; part 3 = [1,2]×[0,1] fits the slot
+  // of exactly its width: F_3 = the segment {1}×[0,1], p* = (1,0), dimension 1.
+  const Polygon sheet = rect(0, 0, 3, 2);
+  const std::vector<Polygon> placed{rect(0, 0, 1, 2), rect(2, 0, 3, 2), rect(1, 1, 2, 2)};
+  const LayoutDiff d = diff_layout(sheet, placed);
+  CHECK(d.steps[2].in_feasible);
+  CHECK(d.steps[2].position_dimension == 1);
+  CHECK(d.steps[2].bottom_left == P(1, 0));
+  CHECK(d.steps[2].bottom_left_dimension == 1);
+  CHECK(d.steps[2].displacement == P(0, 1));
+}

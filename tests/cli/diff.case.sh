@@ -49,3 +49,18 @@ expect_exit 3 diff nfp "$CD/big_square.json" "$CD/unit_square.json" --against cl
 expect_output_contains 'Clipper1'
 expect_exit 2 diff nfp "$CD/u_slot.json" "$CD/unit_square.json" --against clipper2
 rm -rf "$TMPD"
+# diff layout: hand-derived steps (test_diff.cpp): p* = (1,0) at step 1, displacement (2,2); step 2
+# overlaps part 1 by 1/2 at distance² 1/4 from F; the exact rule reaches U = 3/100
+expect_exit 1 diff layout "$FIX/diff/layout_three_squares.json"
+dcontains '"steps_outside_feasible":1,"steps_not_bottom_left":2'
+dcontains '"utilization":"3/100"'
+dcontains '"overlaps":[1],"overlap_area":"1/2"'
+dcontains '"distance2_to_feasible":"1/4"'
+dcontains '"displacement":["2","2"]'
+expect_exit 1 diff layout "$FIX/diff/layout_three_squares.json" --format text
+expect_output_contains 'step 1 at (3, 2): in F (dimension 2); p* = (1, 0) (dimension 2), displacement (2, 2)'
+# part-in-part: the filler placed exactly in the host's hole is in F as an isolated point (dimension 0)
+expect_exit 1 diff layout "$FIX/certify2d/own_feasible.json" --format text
+expect_output_contains 'step 1 at (5, 5): in F (dimension 0); p* = (26, 0) (dimension 1), displacement (-21, 5)'
+# 26 + 16 = 42 = the strip width: the last filler's F is the exact-width segment {26}×[0,14]
+expect_output_contains 'step 2 at (26, 0): in F (dimension 1); bottom-left'

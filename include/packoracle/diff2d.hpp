@@ -101,6 +101,7 @@ struct LayoutStep {
   int bottom_left_dimension = -1;        // dimension of the part of F_k p* lies in
   bool is_bottom_left = false;           // c_k == p*
   std::optional<Point2> displacement;    // c_k − p*
+  Region feasible;                       // F_k (canonical), for pictures
 };
 struct LayoutDiff {
   std::vector<LayoutStep> steps;

@@ -4,6 +4,7 @@
 // Error items: `diff nfp` FIXED 0, MOVING 1, candidate polygons 2, 3, ...; `diff ifp` SHEET -1,
 // MOVING 0, candidate polygons 1, 2, ...
 #include <algorithm>
+#include <cctype>
 #include <memory>
 
 #include "packoracle/esicup_xml.hpp"
@@ -21,6 +22,7 @@
 #include "packoracle/certify2d.hpp"
 #include "packoracle/layout_formats.hpp"
 #include "packoracle/nest2d.hpp"
+#include "packoracle/svg.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {
@@ -439,9 +441,38 @@ void add_diff_sweep(CLI::App* parent, Runner& runner) {
 }
 
 // --- diff layout --------------------------------------------------------------------------------
+// One picture per step: sheet, earlier parts, F_k (faces orange, segments / points green), the part
+// at its position (blue, red when outside F_k) and p* (red marker).
+void write_step_svgs(const std::string& dir, const std::string& name, const Polygon& sheet,
+                     const std::vector<Polygon>& placed, const diff2d::LayoutDiff& d) {
+  std::string stem;
+  for (char ch : name) stem += (std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_');
+  for (size_t k = 0; k < d.steps.size(); ++k) {
+    const diff2d::LayoutStep& st = d.steps[k];
+    svg::SvgDocument pic("diff layout " + name + ": step " + std::to_string(k));
+    pic.add_note(st.in_feasible ? "position in F (dimension " + std::to_string(st.position_dimension) + ")"
+                                : "position NOT in F");
+    if (st.bottom_left)
+      pic.add_note("p* = (" + to_string(st.bottom_left->x) + ", " + to_string(st.bottom_left->y) + "), displacement (" +
+                   to_string(st.displacement->x) + ", " + to_string(st.displacement->y) + ")");
+    pic.begin_layer("sheet");
+    svg::Style sh = svg::Style::face("#d9d9d9", 0.7);
+    sh.stroke = "#4d4d4d";
+    pic.add_polygon(sheet, sh);
+    pic.begin_layer("earlier");
+    for (size_t j = 0; j < k; ++j) pic.add_polygon(placed[j], svg::Style::face("#7f7f7f", 0.6), std::to_string(j));
+    pic.begin_layer("F");
+    pic.add_region(st.feasible, svg::Style::face("#ff7f0e", 0.45), svg::Style::line("#2ca02c", 4), svg::Style::marker("#2ca02c", 6));
+    pic.begin_layer("part");
+    pic.add_polygon(placed[k], svg::Style::outline(st.in_feasible ? "#1f77b4" : "#d62728", 2.0, "6 3"), "part " + std::to_string(k));
+    if (st.bottom_left) pic.add_point(*st.bottom_left, svg::Style::marker("#d62728", 4), "p*");
+    pic.write(dir + "/" + stem + "_step" + std::to_string(k) + ".svg");
+  }
+}
+
 void add_diff_layout(CLI::App* parent, Runner& runner) {
   struct Opts : Common {
-    std::string instance, layout, name, format = "json";
+    std::string instance, layout, name, format = "json", svg_dir;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = parent->add_subcommand(
@@ -451,6 +482,7 @@ void add_diff_layout(CLI::App* parent, Runner& runner) {
   sub->add_option("LAYOUT", o->layout, "the solution (jagua-rs ExtSPSolution) when INSTANCE is an instance");
   sub->add_option("--layout", o->name, "Frahan: the claimed layout to replay (default: every one)");
   sub->add_option("--format", o->format, "json (default) or text")->check(CLI::IsMember({"json", "text"}));
+  sub->add_option("--svg-dir", o->svg_dir, "write one SVG per step into this (existing) directory");
   add_common(sub, *o);
   sub->callback([o, &runner] {
     runner.action = [o] {
@@ -482,6 +514,7 @@ void add_diff_layout(CLI::App* parent, Runner& runner) {
         }
         const diff2d::LayoutDiff d = diff2d::diff_layout(L.containers[0].shape, placed);
         clean = clean && d.steps_outside_f == 0 && d.steps_not_bottom_left == 0;
+        if (!o->svg_dir.empty()) write_step_svgs(o->svg_dir, L.name, L.containers[0].shape, placed, d);
         OrderedJson j = OrderedJson::object();
         j["layout"] = L.name;
         OrderedJson body = to_json(d);

@@ -69,6 +69,7 @@ LayoutDiff diff_layout(const Polygon& sheet, const std::vector<Polygon>& placed)
       st.is_bottom_left = *f.bottom_left == st.position;
       st.displacement = Point2{st.position.x - f.bottom_left->x, st.position.y - f.bottom_left->y};
     }
+    st.feasible = f.feasible;
     out.steps_outside_f += !st.in_feasible;
     out.steps_not_bottom_left += !st.is_bottom_left;
     out.steps.push_back(std::move(st));

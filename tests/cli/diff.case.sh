@@ -64,3 +64,9 @@ expect_exit 1 diff layout "$FIX/certify2d/own_feasible.json" --format text
 expect_output_contains 'step 1 at (5, 5): in F (dimension 0); p* = (26, 0) (dimension 1), displacement (-21, 5)'
 # 26 + 16 = 42 = the strip width: the last filler's F is the exact-width segment {26}×[0,14]
 expect_output_contains 'step 2 at (26, 0): in F (dimension 1); bottom-left'
+# --svg-dir: one well-formed SVG per step
+SVGD=$(mktemp -d /tmp/packoracle_clidiff_svg.XXXXXX)
+expect_exit 1 diff layout "$FIX/diff/layout_three_squares.json" --svg-dir "$SVGD" -o /dev/null
+[ "$(ls "$SVGD"/*_step*.svg | wc -l)" -eq 3 ] && /usr/bin/python3 -c "import sys,xml.dom.minidom; [xml.dom.minidom.parse(f) for f in sys.argv[1:]]" "$SVGD"/*.svg
+check "diff layout --svg-dir writes 3 well-formed SVGs" $?
+rm -rf "$SVGD"

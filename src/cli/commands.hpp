@@ -30,6 +30,7 @@ void add_geometry3d_commands(CLI::App& app, Runner& runner);  // mesh-check, pro
 void add_certify3d_command(CLI::App& app, Runner& runner);    // certify3d (cmd_certify3d.cpp)
 void add_serve_command(CLI::App& app, Runner& runner);        // serve (cmd_serve.cpp, issue #9)
 void add_merge_command(CLI::App& app, Runner& runner);        // merge (cmd_merge.cpp, issue #9)
+void add_diff_command(CLI::App& app, Runner& runner);         // diff nfp | ifp (cmd_diff.cpp, issue #8)
 // Each is defined exactly once in its cmd_*.cpp and linked normally (no weak stubs, issue #14):
 // a missing file is a link error, never a binary without the subcommand.
 

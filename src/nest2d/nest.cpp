@@ -113,7 +113,8 @@ struct Cache {
 
 struct Candidate {
   size_t rot = 0;
-  Point2 p;
+  Point2 p;    // the translation p* of the rotated shape
+  Point2 key;  // p* + min corner of the rotated shape's box: what rotations are compared by
   int dim = 2;
 };
 
@@ -197,12 +198,12 @@ bool clipped_sheet(const Ctx& ctx, const Bin& bin, const RotShape& rs, const std
     const Rational xf = bin.max_x + s + w + s;
     if (xf < x1) x1 = xf;
   }
-  if (best) {
+  if (best) {  // only keys ≤ the best key can win: p + bb.min ≤ key along the rule's first axis
     if (ctx.rule == Rule::xy) {
-      const Rational xb = best->p.x + rs.bb.max.x + s;
+      const Rational xb = best->key.x + w + s;
       if (xb < x1) x1 = xb;
     } else {
-      const Rational yb = best->p.y + rs.bb.max.y + s;
+      const Rational yb = best->key.y + h + s;
       if (yb < y1) y1 = yb;
     }
   }
@@ -227,8 +228,10 @@ std::optional<Candidate> best_in_bin(const Ctx& ctx, Cache& cache, const Bin& bi
     if (!feasible_for(ctx, cache, bin, item, r, sheet, is_base, st, f)) continue;
     Point2 p;
     if (!detail::region_lexmin(f, ctx.rule, p)) continue;
+    // rotations are compared by the placed part's box corner p* + bb.min (frame-independent);
     // ties: the first allowed rotation in input order keeps the place (strictly less replaces)
-    if (!best || detail::rule_less(ctx.rule, p, best->p)) best = Candidate{r, p, detail::dimension_at(f, p)};
+    const Point2 key{p.x + rs.bb.min.x, p.y + rs.bb.min.y};
+    if (!best || detail::rule_less(ctx.rule, key, best->key)) best = Candidate{r, p, key, detail::dimension_at(f, p)};
   }
   return best;
 }
@@ -344,9 +347,10 @@ std::vector<std::vector<RotShape>> prepare_types(const Layout& inst, const Optio
   return types;
 }
 
-// Containers given to F: margin m > σ on an axis rectangle = the rectangle shrunk by m − σ (exact:
-// dist to a rectangle's boundary is the distance to its sides); elsewhere the clearance to the
-// boundary is σ' = max(σ, m) for everything (conservative, docs/nest.md §5).
+// Containers given to F, whose clearance σ also applies to the sheet boundary: an axis rectangle is
+// offset outward by σ − m (exact: B+p keeps distance ≥ σ from the boundary of the rectangle grown by
+// σ − m iff it lies in the rectangle shrunk by m); another sheet keeps clearance max(σ, m) to its
+// boundary and between parts (conservative, docs/nest.md §5).
 void prepare_sheets(Ctx& ctx) {
   const Rational& s = ctx.opt.spacing;
   const Rational& m = ctx.opt.margin;
@@ -367,9 +371,9 @@ void prepare_sheets(Ctx& ctx) {
   }
   for (Polygon& sh : shapes) {
     const bool r = is_axis_rect(sh);
-    if (r && m > s) {
+    if (r && m != s) {
       const Box2 b = bounding_box(sh);
-      const Rational d = m - s;
+      const Rational d = m - s;  // shrink by d (grow when d < 0)
       if (b.max.x - b.min.x <= 2 * d || b.max.y - b.min.y <= 2 * d)
         throw Error(ErrorCode::invalid_argument, "nest: the margin leaves no room in the container");
       sh = rect(b.min.x + d, b.min.y + d, b.max.x - d, b.max.y - d);

@@ -31,6 +31,7 @@ void add_certify3d_command(CLI::App& app, Runner& runner);    // certify3d (cmd_
 void add_serve_command(CLI::App& app, Runner& runner);        // serve (cmd_serve.cpp, issue #9)
 void add_merge_command(CLI::App& app, Runner& runner);        // merge (cmd_merge.cpp, issue #9)
 void add_diff_command(CLI::App& app, Runner& runner);         // diff nfp | ifp (cmd_diff.cpp, issue #8)
+void add_nest_command(CLI::App& app, Runner& runner);         // nest (cmd_nest.cpp, issue #8)
 // Each is defined exactly once in its cmd_*.cpp and linked normally (no weak stubs, issue #14):
 // a missing file is a link error, never a binary without the subcommand.
 

@@ -1,0 +1,6 @@
+// fuzz_layout_frahan — the frahan layout reader (fuzz/layout_harness.hpp; issue #13).
+#include "fuzz/layout_harness.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return fuzz::run_layout(data, size, packoracle::certify::InputFormat::frahan, false);
+}

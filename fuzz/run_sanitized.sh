@@ -14,8 +14,6 @@ trap 'rm -rf "$logs"' EXIT
 # exitcode 86: a report is never mistaken for one of packoracle's own exit codes (0-4, 70)
 export ASAN_OPTIONS="detect_leaks=1:exitcode=86:log_path=$logs/asan:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1${PACKORACLE_ASAN_EXTRA:+:$PACKORACLE_ASAN_EXTRA}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86:log_path=$logs/ubsan"
-supp="$(cd "$(dirname "$0")" && pwd)/sanitizer.supp"
-[ -s "$supp" ] && export LSAN_OPTIONS="suppressions=$supp"
 
 reports() {  # prints every report and fails if there was one
   local n=0 f

@@ -13,6 +13,12 @@ if(PACKORACLE_SANITIZE)
   # Every UB check is fatal (no recovery), so a report cannot pass unnoticed.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # ... except the vptr check in the CGAL translation units (src/*/*_cgal.cpp): CGAL 5.5's
+  # Arrangement_2 machinery (Booleans, Minkowski sums, surface sweep) static_casts its DCEL records
+  # to derived handle types, which -fsanitize=vptr reports inside CGAL headers; that is CGAL's
+  # design, not a packoracle bug (docs/robustness.md). All other checks stay on there too.
+  file(GLOB PACKORACLE_CGAL_SOURCES ${CMAKE_SOURCE_DIR}/src/*/*_cgal.cpp)
+  set_source_files_properties(${PACKORACLE_CGAL_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 if(PACKORACLE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -33,7 +33,8 @@ case "$mode" in
     exit "$rc" ;;
   cli)
     [ -x "$san/packoracle" ] || skip "$san/packoracle not built"
-    bash "$1" "$san/packoracle" "$2"; rc=$?
+    # timing-based CLI cases scale their time limits: sanitized code runs ~5-20x slower
+    PACKORACLE_CLI_TIME_SCALE=10 bash "$1" "$san/packoracle" "$2"; rc=$?
     reports || exit 1
     exit "$rc" ;;
   fuzz)

@@ -31,11 +31,12 @@ if(BUILD_TESTING AND NOT PACKORACLE_SANITIZE AND NOT PACKORACLE_FUZZ)
   foreach(layer core nest2d certify2d geom3d)
     add_test(NAME sanitize.${layer}.unit COMMAND bash ${run} ${PACKORACLE_SAN_DIR} exe
              tests/packoracle_tests_${layer} "~[property]~[corpus]")
-    # fixed seed, fewer cases than <layer>.properties: ASan makes every case ~3-10x slower
+    # fixed seed, 15 cases instead of 200: ASan+UBSan makes CGAL-heavy cases ~5-20x slower (nest2d took
+    # 910 s for 50 cases on the loaded machine; docs/robustness.md)
     add_test(NAME sanitize.${layer}.properties COMMAND bash ${run} ${PACKORACLE_SAN_DIR} exe
              tests/packoracle_tests_${layer} "[property]")
     set_tests_properties(sanitize.${layer}.properties PROPERTIES
-                         ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=50 verbose_progress=0")
+                         ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=15 verbose_progress=0")
     set_tests_properties(sanitize.${layer}.unit sanitize.${layer}.properties PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
   add_test(NAME sanitize.cli COMMAND bash ${run} ${PACKORACLE_SAN_DIR} cli

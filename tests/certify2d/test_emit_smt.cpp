@@ -198,7 +198,10 @@ TEST_CASE("emit_smt_certificate: unsat iff the certify verdict is feasible", "[s
       certify::Placement pl;
       pl.item = k;
       pl.rotation_deg = coord(0, 5) == 0 ? 180 : 90 * coord(0, 1);  // sometimes not allowed
-      pl.translation = P(coord(2, 6), coord(0, 6));
+      // sequenced (y first, as gcc evaluated the arguments): argument order is unspecified, and clang
+      // (the sanitizer build, issue #13) drew a different sequence of layouts
+      const int ty = coord(0, 6), tx = coord(2, 6);
+      pl.translation = P(tx, ty);
       L.placements.push_back(pl);
     }
     const certify::Report r = certify::certify(L, certify::Options{});

@@ -64,7 +64,9 @@ rm -f /tmp/packoracle_star_c.$$.json /tmp/packoracle_star_d.$$.json
 # is still being written when the limit passes, because the reader is slow. It used to get the
 # undecided document appended and exit 4; now the run owns the output: one document, exit 0.
 awk 'BEGIN{n=4000; printf "{\"outer\": ["; for(i=0;i<n;i++){a=6.283185307179586*i/n; printf "%s[%.6f,%.6f]", (i?",":""), 100*cos(a), 100*sin(a)}; printf "]}\n"}' > /tmp/packoracle_big.$$.json
-"$BIN" --time-limit 1 validate /tmp/packoracle_big.$$.json 2>/dev/null | (sleep 3; cat) > /tmp/packoracle_big_out.$$.txt
+# PACKORACLE_CLI_TIME_SCALE (the ASan+UBSan run sets 10, issue #13): the validation must end within the limit
+ts=${PACKORACLE_CLI_TIME_SCALE:-1}
+"$BIN" --time-limit "$ts" validate /tmp/packoracle_big.$$.json 2>/dev/null | (sleep $((3 * ts)); cat) > /tmp/packoracle_big_out.$$.txt
 RC=${PIPESTATUS[0]}; OUT=$(tail -c 300 /tmp/packoracle_big_out.$$.txt); ERR=""
 [ "$RC" -eq 0 ] && [ "$(grep -c '^}$' /tmp/packoracle_big_out.$$.txt)" -eq 1 ]; check "slow reader past the limit: one document, exit 0" $?
 rm -f /tmp/packoracle_big.$$.json /tmp/packoracle_big_out.$$.txt

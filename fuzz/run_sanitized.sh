@@ -17,7 +17,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86:log_path=$l
 
 reports() {  # prints every report and fails if there was one
   local n=0 f
-  for f in "$logs"/*; do
+  for f in "$logs"/asan* "$logs"/ubsan*; do
     [ -e "$f" ] || continue
     n=$((n + 1)); echo "=== sanitizer report: $(basename "$f")"; head -c 20000 "$f"
   done

@@ -41,6 +41,7 @@ enum class ErrorCode {
   mesh_unused_vertices,
   // everything else
   invalid_argument,  // well-formed input that the command cannot accept (e.g. unknown format)
+  input_too_large,   // over an input size limit (packoracle/input_limits.hpp, issue #13): exit 3
   resource_limit,    // a time / bit-size limit was hit: the answer is undecided
   internal,
 };

@@ -14,6 +14,7 @@
 #include "packoracle/predicates.hpp"
 #include "src/certify2d/filter.hpp"
 #include "src/geom2d/internal.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle::certify {
 
@@ -249,6 +250,7 @@ void place_items(Run& run) {
   std::vector<Placed>& P = run.P;
   P.resize(n);
   for (size_t i = 0; i < n; ++i) {
+    limits::checkpoint();  // issue #13: per-input budget
     const Placement& pl = L.placements[i];
     if (pl.container >= run.C.size()) throw Error(ErrorCode::invalid_argument, "placement names an unknown container", static_cast<long>(i));
     if (pl.placed) {
@@ -533,6 +535,7 @@ std::vector<std::pair<size_t, size_t>> candidate_pairs(const Run& run) {
   });
   std::vector<std::pair<size_t, size_t>> cand;
   for (size_t oi = 0; oi < n; ++oi) {
+    limits::checkpoint();  // issue #13: per-input budget
     const size_t i = order[oi];
     const FBox gi = fk::grow(P[i].box, sgrow);
     for (size_t oj = oi + 1; oj < n && P[order[oj]].box.x0 <= gi.x1; ++oj) {
@@ -564,6 +567,7 @@ std::optional<Point2> contact_point(const Polygon& A, const Polygon& B) {
 
 // Overlap, touching and clearance of the candidate pair (i, j).
 void check_pair(Run& run, size_t i, size_t j) {
+  limits::checkpoint();  // issue #13: per-input budget
   const std::vector<Placed>& P = run.P;
   const Options& opt = run.opt;
   Report& rep = run.rep;

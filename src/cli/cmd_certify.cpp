@@ -14,6 +14,7 @@
 #include "packoracle/certify_json.hpp"
 #include "packoracle/emit_smt.hpp"
 #include "packoracle/layout_formats.hpp"
+#include "packoracle/resource_limits.hpp"
 #include "packoracle/svg.hpp"
 #include "src/cli/commands.hpp"
 
@@ -29,6 +30,7 @@ struct CertOpts {
   std::string input, instance, layout, input_format = "auto", numbers = "decimal", touching = "allowed";
   std::string spacing = "0", margin = "0", format = "json", svg, smt, batch, output = "-";
   int jobs = 1, mpfr_bits = 256;
+  std::string input_seconds, input_bytes;  // --input-time-limit / --input-memory-limit (issue #13)
 };
 
 certify::Options make_options(const CertOpts& o) {
@@ -86,6 +88,14 @@ std::vector<std::pair<Layout, Report>> run_one(const std::string& path, const st
   return out;
 }
 
+// The per-input budget of --batch (issue #13): each input gets its own deadline and memory.
+limits::Budget input_budget(const CertOpts& o) {
+  limits::Budget b;
+  if (!o.input_seconds.empty()) b.seconds = std::stod(o.input_seconds);
+  if (!o.input_bytes.empty()) b.bytes = limits::parse_bytes(o.input_bytes);
+  return b;
+}
+
 OrderedJson error_doc(const Error& e) {
   OrderedJson err = OrderedJson::object();
   err["code"] = to_string(e.code());
@@ -119,11 +129,22 @@ ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
   std::vector<int> worst(jobs.size(), 0);  // 0 ok, 1 undecided, 2 infeasible, 3 error
   std::atomic<size_t> next{0}, done{0};
   std::mutex err_mu;
+  const limits::Budget budget = input_budget(o);
   auto worker = [&] {
     for (size_t k; (k = next++) < jobs.size();) {
       const Job& j = jobs[k];
       std::string text, summary;
+      auto limit_line = [&](const Error& e) {  // a limit: this input is undecided, the batch goes on
+        OrderedJson doc = OrderedJson::object();
+        doc["file"] = j.layout;
+        doc["verdict"] = "undecided";
+        doc["error"] = error_doc(e);
+        text = doc.dump() + "\n";
+        worst[k] = 1;
+        summary = "undecided (" + e.message() + ")";
+      };
       try {
+        limits::BudgetScope scope(budget);
         for (auto& [L, r] : run_one(j.layout_abs, j.instance_abs, o, co)) {
           OrderedJson doc = OrderedJson::object();
           doc["file"] = j.layout;
@@ -134,6 +155,8 @@ ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
           worst[k] = std::max(worst[k], w);
           summary += std::string(summary.empty() ? "" : ",") + certify::to_string(r.verdict);
         }
+      } catch (const limits::LimitExceeded& e) {
+        limit_line(e);
       } catch (const Error& e) {
         OrderedJson doc = OrderedJson::object();
         doc["file"] = j.layout;
@@ -141,13 +164,8 @@ ExitCode run_batch(const CertOpts& o, const certify::Options& co) {
         text = doc.dump() + "\n";
         worst[k] = 3;
         summary = std::string("error ") + to_string(e.code());
-      } catch (const std::bad_alloc&) {
-        OrderedJson doc = OrderedJson::object();
-        doc["file"] = j.layout;
-        doc["error"] = error_doc(Error(ErrorCode::resource_limit, "out of memory"));
-        text = doc.dump() + "\n";
-        worst[k] = 1;
-        summary = "undecided (out of memory)";
+      } catch (const std::bad_alloc& e) {
+        limit_line(limits::to_error(e));
       } catch (const std::exception& e) {  // never let an exception escape a worker thread
         OrderedJson doc = OrderedJson::object();
         doc["file"] = j.layout;
@@ -194,6 +212,10 @@ void add_certify_command(CLI::App& app, Runner& runner) {
   sub->add_option("--emit-smt", o->smt, "write an SMT-LIB encoding of the placed polygons to this file");
   sub->add_option("--batch", o->batch, "list file: one 'layout [instance]' per line; writes JSON Lines in input order");
   sub->add_option("--jobs", o->jobs, "threads for --batch (output is byte-identical to --jobs 1)")->check(CLI::Range(1, 256));
+  sub->add_option("--input-time-limit", o->input_seconds, "--batch: SECONDS per input; past it that input is undecided (resource_limit) and the batch goes on")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--input-memory-limit", o->input_bytes, "--batch: BYTES of counted memory per input (suffix K/M/G/T); past it that input is undecided")
+      ->check(CLI::Validator([](std::string& s) { try { limits::parse_bytes(s); return std::string(); } catch (const Error& e) { return e.message(); } }, "BYTES"));
   sub->add_option("--mpfr-bits", o->mpfr_bits, "precision of the cos/sin enclosures for angles that are not multiples of 90 (default 256)")
       ->check(CLI::Range(64, 100000));
   sub->add_option("-o,--output", o->output, "output file (- = stdout)");

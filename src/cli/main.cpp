@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "packoracle/json_io.hpp"
+#include "packoracle/resource_limits.hpp"
 #include "src/cli/commands.hpp"
 
 using namespace packoracle;
@@ -24,6 +25,39 @@ static void report(const Error& e) {
   doc["error"] = std::move(err);
   write_text_file("-", dump(doc));  // claims the output first (issue #14 item 9)
   std::cerr << "packoracle: error: " << escape_for_display(e.what()) << "\n";
+}
+
+// The one document of a run stopped by a limit: {"verdict": "undecided", "error": {resource_limit}}.
+static std::string undecided_document(const std::string& message) {
+  OrderedJson doc = OrderedJson::object();
+  doc["verdict"] = "undecided";
+  OrderedJson err = OrderedJson::object();
+  err["code"] = to_string(ErrorCode::resource_limit);
+  err["message"] = message;
+  err["item"] = nullptr;
+  err["vertex"] = nullptr;
+  doc["error"] = std::move(err);
+  return dump(doc);
+}
+
+// Printed by the last-resort exit of src/core/resource_limits.cpp (built before the run, so
+// printing it allocates nothing); the watchdog's claim makes it the run's only document.
+static std::string g_memory_exit_document;
+static void memory_limit_exit(const char* reason) {
+  if (claim_output(OutputClaimant::watchdog)) {
+    std::fwrite(g_memory_exit_document.data(), 1, g_memory_exit_document.size(), stdout);
+    std::fflush(stdout);
+  }
+  std::fprintf(stderr, "packoracle: undecided: %s\n", reason);
+  std::_Exit(static_cast<int>(ExitCode::undecided));
+}
+
+// A limit stopped the run (LimitExceeded, or an allocation refused past --memory-limit).
+static int report_limit(const Error& e) {
+  limits::set_memory_limit(0);  // what unwinding did not free must not stop the report itself
+  write_text_file("-", undecided_document(e.message()));
+  std::cerr << "packoracle: undecided: " << escape_for_display(e.message()) << "\n";
+  return static_cast<int>(ExitCode::undecided);
 }
 
 // --time-limit above this is no limit (31 years; also keeps the nanosecond deadline in range).
@@ -50,6 +84,23 @@ int main(int argc, char** argv) {
       ->check(CLI::Validator(
           [](std::string& s) { return parse_seconds(s) ? std::string() : "--time-limit needs a number >= 0 (or inf), not '" + s + "'"; },
           "SECONDS"));
+  // Resource limits (issue #13, docs/robustness.md): the default is half the machine's memory.
+  std::string memory_limit_text;
+  const std::uint64_t default_memory = limits::default_memory_limit();
+  app.add_option("--memory-limit", memory_limit_text,
+                 "Give up past BYTES of counted memory (C++ and GMP allocations): print an undecided document and exit 4 "
+                 "(never an OOM kill); suffix K/M/G/T (binary), none = no limit; default " + limits::format_bytes(default_memory) +
+                 " (half of this machine's " + limits::format_bytes(limits::physical_memory()) + ")")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            try {
+              limits::parse_bytes(s);
+              return std::string();
+            } catch (const Error& e) {
+              return "--memory-limit: " + e.message();
+            }
+          },
+          "BYTES"));
   cli::Runner runner;
   cli::add_validate_command(app, runner);
   cli::add_geometry2d_commands(app, runner);
@@ -65,6 +116,12 @@ int main(int argc, char** argv) {
     std::cerr << escape_for_display(err.str());
     return rc == 0 ? 0 : static_cast<int>(ExitCode::usage);
   }
+  const std::uint64_t memory_limit = memory_limit_text.empty() ? default_memory : limits::parse_bytes(memory_limit_text);
+  if (memory_limit != 0) {
+    g_memory_exit_document = undecided_document("memory limit of " + limits::format_bytes(memory_limit) + " reached");
+    limits::set_limit_exit_handler(memory_limit_exit);
+    limits::set_memory_limit(memory_limit);
+  }
   const double time_limit = time_limit_text.empty() ? 0 : *parse_seconds(time_limit_text);
   if (time_limit > 0 && time_limit <= kMaxWatchedSeconds) {
     // Resource limit (design card): a watchdog answers "undecided" instead of letting a run hang.
@@ -72,18 +129,10 @@ int main(int argc, char** argv) {
     // vs "timed out" one atomic decision, so exactly one document is printed (issue #14 item 9).
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::nanoseconds(static_cast<long long>(std::ceil(time_limit * 1e9)));
-    std::thread([deadline, time_limit] {
+    static const std::string text = undecided_document("time limit of " + std::to_string(time_limit) + " s reached");
+    std::thread([deadline] {
       std::this_thread::sleep_until(deadline);
       if (!claim_output(OutputClaimant::watchdog)) return;  // the run's document is out
-      OrderedJson doc = OrderedJson::object();
-      doc["verdict"] = "undecided";
-      OrderedJson err = OrderedJson::object();
-      err["code"] = to_string(ErrorCode::resource_limit);
-      err["message"] = "time limit of " + std::to_string(time_limit) + " s reached";
-      err["item"] = nullptr;
-      err["vertex"] = nullptr;
-      doc["error"] = std::move(err);
-      const std::string text = dump(doc);
       std::fwrite(text.data(), 1, text.size(), stdout);
       std::fflush(stdout);
       std::fputs("packoracle: undecided: time limit reached\n", stderr);
@@ -92,12 +141,13 @@ int main(int argc, char** argv) {
   }
   try {
     return static_cast<int>(runner.action ? runner.action() : ExitCode::usage);
+  } catch (const limits::LimitExceeded& e) {
+    return report_limit(e);
   } catch (const Error& e) {
     report(e);
     return static_cast<int>(exit_code_for(e.code()));
-  } catch (const std::bad_alloc&) {
-    report(Error(ErrorCode::resource_limit, "out of memory"));
-    return static_cast<int>(ExitCode::undecided);
+  } catch (const std::bad_alloc& e) {
+    return report_limit(limits::to_error(e));
   } catch (const std::exception& e) {
     report(Error(ErrorCode::internal, e.what()));
     return static_cast<int>(ExitCode::internal);

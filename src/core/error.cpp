@@ -29,6 +29,7 @@ const char* to_string(ErrorCode code) {
     case ErrorCode::mesh_genus: return "mesh_genus";
     case ErrorCode::mesh_unused_vertices: return "mesh_unused_vertices";
     case ErrorCode::invalid_argument: return "invalid_argument";
+    case ErrorCode::input_too_large: return "input_too_large";
     case ErrorCode::resource_limit: return "resource_limit";
     case ErrorCode::internal: return "internal";
   }

@@ -3,6 +3,7 @@
 // exact signed volume Σ det(a,b,c)/6, exact centre of mass, exact bbox. The exact
 // self-intersection pass is in selfx_cgal.cpp.
 #include "packoracle/mesh_check.hpp"
+#include "packoracle/resource_limits.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -60,6 +61,7 @@ bool point_inside_component(const Mesh& m, const std::vector<long>& comp_id, lon
   };
   std::uint64_t state = 0x9E3779B97F4A7C15ull;
   for (int attempt = 0; attempt < 64; ++attempt) {
+    limits::checkpoint();  // issue #13: per-input budget
     auto next = [&] {
       state = state * 6364136223846793005ull + 1442695040888963407ull;
       return static_cast<long>((state >> 33) % 2001) - 1000;
@@ -185,6 +187,7 @@ MeshReport check_mesh(const Mesh& m, const MeshCheckOptions& opt) {
   std::vector<Half> hs;
   hs.reserve(3 * nf);
   for (std::size_t f = 0; f < nf; ++f) {
+    limits::checkpoint();  // issue #13: per-input budget
     const auto& t = m.faces[f];
     if (has_repeated_index(t)) continue;
     for (std::uint8_t k = 0; k < 3; ++k) {
@@ -296,6 +299,7 @@ MeshReport check_mesh(const Mesh& m, const MeshCheckOptions& opt) {
   std::vector<Rational> det_sum(nc, 0);
   Rational s = 0, sx = 0, sy = 0, sz = 0;
   for (std::size_t f = 0; f < nf; ++f) {
+    limits::checkpoint();  // issue #13: per-input budget
     const auto& t = m.faces[f];
     const long c = comp_id[t[0]];
     if (!has_repeated_index(t)) ++cf[c];

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "packoracle/error.hpp"
+#include "packoracle/input_limits.hpp"
 #include "packoracle/json_io.hpp"
 #include "packoracle/mesh.hpp"
 
@@ -110,6 +111,14 @@ void add_polygon(const Reader& rd, Mesh& m, const std::vector<long>& idx) {
   for (size_t i = 1; i + 1 < n; ++i)
     m.faces.push_back({static_cast<std::uint32_t>(idx[0]), static_cast<std::uint32_t>(idx[i]),
                        static_cast<std::uint32_t>(idx[i + 1])});
+}
+
+// Input size limits (issue #13) on the built mesh. While reading, the file size limit bounds it (rows
+// are read from bytes the file holds; a count the file cannot hold stays mesh_syntax).
+Mesh check_mesh_size(Mesh m, const std::string& where) {
+  limits::check_input_size(limits::InputCount::mesh_vertices, m.vertices.size(), where);
+  limits::check_input_size(limits::InputCount::mesh_faces, m.faces.size(), where);
+  return m;
 }
 
 Mesh read_obj(const std::string& text, Reader& rd) {
@@ -583,10 +592,10 @@ std::string mesh_format_of(const std::string& path) {
 Mesh read_mesh_text(const std::string& text, const std::string& format, const std::string& source_name,
                     NumberModel model) {
   Reader rd{source_name, model, 0};
-  if (format == "obj") return read_obj(text, rd);
-  if (format == "off") return read_off(text, rd);
-  if (format == "ply") return read_ply(text, rd);
-  if (format == "stl") return is_binary_stl(text) ? read_stl_binary(text, rd) : read_stl(text, rd);
+  if (format == "obj") return check_mesh_size(read_obj(text, rd), source_name);
+  if (format == "off") return check_mesh_size(read_off(text, rd), source_name);
+  if (format == "ply") return check_mesh_size(read_ply(text, rd), source_name);
+  if (format == "stl") return check_mesh_size(is_binary_stl(text) ? read_stl_binary(text, rd) : read_stl(text, rd), source_name);
   throw Error(ErrorCode::mesh_syntax, source_name + ": unknown mesh format '" + format + "'");
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "packoracle/error.hpp"
+#include "packoracle/input_limits.hpp"
 
 namespace packoracle {
 
@@ -102,15 +103,20 @@ std::string read_text_file(const std::string& path) {
   // A name JSON cannot echo is refused before use (issue #14 item 6): typed error, exit 3.
   if (!is_valid_utf8(path))
     throw Error(ErrorCode::invalid_argument, "file name '" + path + "' is not valid UTF-8");
-  if (path == "-") {
-    std::ostringstream ss;
-    ss << std::cin.rdbuf();
-    return ss.str();
+  if (path == "-") {  // read in blocks, so an endless stream stops at the size limit
+    std::string s;
+    char buf[1 << 16];
+    while (std::cin.read(buf, sizeof buf) || std::cin.gcount() > 0) {
+      s.append(buf, static_cast<size_t>(std::cin.gcount()));
+      limits::check_input_size(limits::InputCount::file_bytes, s.size(), "standard input");
+    }
+    return s;
   }
   // A directory opens as a stream on Linux and reads as nothing: it must not become an empty input
   // (an empty mesh turned a scene into "infeasible"); every read failure is io_error, exit 3.
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw Error(ErrorCode::io_error, "cannot read '" + path + "': it is a directory");
+  if (const auto size = std::filesystem::file_size(path, ec); !ec) limits::check_input_size(limits::InputCount::file_bytes, size, path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorCode::io_error, "cannot read '" + path + "'");
   std::ostringstream ss;
@@ -189,6 +195,7 @@ Point2 read_point(const Json& v, NumberModel model, const std::string& where) {
 
 Ring read_ring(const Json& v, NumberModel model, const std::string& where) {
   if (!v.is_array()) throw Error(ErrorCode::wrong_type, where + " must be an array of [x, y]");
+  limits::check_input_size(limits::InputCount::shape_vertices, v.size(), where);
   Ring r;
   r.reserve(v.size());
   for (size_t i = 0; i < v.size(); ++i) {
@@ -212,6 +219,7 @@ Polygon read_shape(const Json& v, NumberModel model, std::optional<long> item, c
       for (size_t h = 0; h < hs.size(); ++h)
         holes.push_back(read_ring(hs[h], model, where + ".holes[" + std::to_string(h) + "]"));
     }
+    limits::check_input_size(limits::InputCount::shape_vertices, limits::shape_vertex_count(outer, holes), where);
     return make_polygon(std::move(outer), std::move(holes), item);
   } catch (const Error& e) {
     if (item && !e.item()) throw e.with_item(*item);

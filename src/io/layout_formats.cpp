@@ -8,6 +8,7 @@
 #include <map>
 
 #include "packoracle/error.hpp"
+#include "packoracle/input_limits.hpp"
 
 namespace packoracle::certify {
 
@@ -66,6 +67,7 @@ Polygon read_jagua_shape(const Json& s, NumberModel m, std::optional<long> item,
       if (d.contains("inner"))
         for (size_t h = 0; h < d["inner"].size(); ++h)
           holes.push_back(read_ring(d["inner"][h], m, where + ".data.inner[" + std::to_string(h) + "]"));
+      limits::check_input_size(limits::InputCount::shape_vertices, limits::shape_vertex_count(outer, holes), where);
       return make_polygon(std::move(outer), std::move(holes), item);
     }
     if (type == "rectangle") {
@@ -377,18 +379,27 @@ InputFormat detect_format(const Json& d) {
               "or Frahan \"claimed_layouts\"); use --input-format");
 }
 
+// Input size limit (issue #13): item types and placements per layout.
+void check_layout_size(const Layout& L, const std::string& where) {
+  limits::check_input_size(limits::InputCount::layout_items, L.items.size(), where + ": item types");
+  limits::check_input_size(limits::InputCount::layout_items, L.placements.size(), where + ": placements");
+}
+
 std::vector<Layout> read_layouts(const ReadRequest& rq) { return read_layouts(read_json_file(rq.layout_path), rq); }
 
 std::vector<Layout> read_layouts(const Json& d, const ReadRequest& rq) {
   const InputFormat f = rq.format == InputFormat::automatic ? detect_format(d) : rq.format;
   if (rq.layout_name && f != InputFormat::frahan) throw Error(ErrorCode::invalid_argument, "--layout applies to Frahan fixtures only");
   try {
+    std::vector<Layout> out;
     switch (f) {
-      case InputFormat::packoracle: return {read_own(d, rq)};
-      case InputFormat::jagua: return {read_jagua(d, rq)};
-      case InputFormat::frahan: return read_frahan(d, rq);
-      default: break;
+      case InputFormat::packoracle: out = {read_own(d, rq)}; break;
+      case InputFormat::jagua: out = {read_jagua(d, rq)}; break;
+      case InputFormat::frahan: out = read_frahan(d, rq); break;
+      default: throw Error(ErrorCode::internal, "unreachable format");
     }
+    for (const Layout& L : out) check_layout_size(L, rq.layout_path);
+    return out;
   } catch (const nlohmann::json::exception& e) {
     // a value of the wrong JSON type somewhere the schema expects another: invalid input, not a crash
     throw Error(ErrorCode::wrong_type, rq.layout_path + ": " + e.what());

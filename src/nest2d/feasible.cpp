@@ -27,6 +27,7 @@
 #include "packoracle/predicates.hpp"
 #include "src/core/filtered_kernel.hpp"
 #include "src/nest2d/feasible_internal.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
 namespace detail {
@@ -266,6 +267,7 @@ Region feasible_combine(const Region& a, const std::vector<Nfp>& nfps, bool lowe
   Point2 hp, hq;
   std::vector<Point2> crossings;  // proper crossings of two closure edges
   for (size_t oi = 0; oi < order.size(); ++oi) {
+    limits::checkpoint();  // issue #13: per-input budget
     const BSeg& s = bs[order[oi]];
     if (s.kind != Kind::closure_edge && s.kind != Kind::face_edge) continue;
     for (size_t oj = oi + 1; oj < order.size() && bs[order[oj]].box.x0 <= s.box.x1; ++oj) {
@@ -294,6 +296,7 @@ Region feasible_combine(const Region& a, const std::vector<Nfp>& nfps, bool lowe
   std::vector<Segment2> kept;
   std::vector<Point2> cuts;
   for (const Segment2& s : cand) {
+    limits::checkpoint();  // issue #13: per-input budget
     const DBox sd = dbox(s.a, s.b);
     const DPt sa = to_d(s.a), sb = to_d(s.b);
     const bool ux = s.a.x != s.b.x;
@@ -473,6 +476,7 @@ std::vector<Point2> clearance_directions(const FeasibleProblem& problem, int lev
     });
   };
   edges(problem.sheet);
+  limits::checkpoint();  // issue #13: per-input budget
   for (const Polygon& o : problem.obstacles) edges(o);
   edges(problem.moving);
   std::sort(dirs.begin(), dirs.end(), angle_less);

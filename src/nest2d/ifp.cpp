@@ -8,6 +8,7 @@
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
 #include "src/nest2d/nest_internal.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
 
@@ -131,6 +132,7 @@ Region ifp_hull(const Polygon& sheet, const Polygon& moving) {
     std::vector<Segment2> segs;
     for (const Point2& v : hull)
       for (const Polygon& ei : e) {
+        limits::checkpoint();  // issue #13: per-input budget
         moved.push_back(translated(ei, {-v.x, -v.y}));
         append_boundary_segments(moved.back(), segs);
       }

@@ -17,6 +17,7 @@
 #include "src/core/filtered_kernel.hpp"
 #include "src/geom2d/internal.hpp"
 #include "src/nest2d/nest_internal.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
 namespace detail {
@@ -382,6 +383,7 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
     dp.push_back(dpt(c.b));
   }
   for (size_t oi = 0; oi < order.size(); ++oi) {
+    limits::checkpoint();  // issue #13: per-input budget
     CSeg& s = segs[order[oi]];
     for (size_t oj = oi + 1; oj < order.size() && segs[order[oj]].box.x0 <= s.box.x1; ++oj) {
       CSeg& t = segs[order[oj]];
@@ -416,6 +418,7 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
   };
   std::vector<PointInfo> pts;
   for (CSeg& s : segs) {
+    limits::checkpoint();  // issue #13: per-input budget
     auto key_less = [&](const Point2& p, const Point2& q) { return s.use_x ? p.x < q.x : p.y < q.y; };
     std::sort(s.cuts.begin(), s.cuts.end(), key_less);
     s.cuts.erase(std::unique(s.cuts.begin(), s.cuts.end()), s.cuts.end());
@@ -447,6 +450,7 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
   // overlap there.
   std::sort(pts.begin(), pts.end(), [](const PointInfo& a, const PointInfo& b) { return lex_less(a.p, b.p); });
   for (size_t i = 0; i < pts.size();) {
+    limits::checkpoint();  // issue #13: per-input budget
     size_t j = i;
     bool ok = true;
     for (; j < pts.size() && pts[j].p == pts[i].p; ++j)

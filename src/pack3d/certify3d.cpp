@@ -11,6 +11,7 @@
 
 #include "src/pack3d/drop3d.hpp"
 #include "src/pack3d/solid_ops.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
 
@@ -146,6 +147,7 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
       if (boxes_meet(rep.stones[i].bbox, rep.stones[j].bbox)) cand.emplace_back(i, j);
   rep.pairs.resize(cand.size());
   parallel_for(cand.size(), jobs, [&](std::size_t k) {
+    limits::checkpoint();  // issue #13: per-input budget
     const auto [i, j] = cand[k];
     PairResult r;
     if (rep.stones[i].mesh_valid && rep.stones[j].mesh_valid) r = classify_pair(scene.stones[i].placed, scene.stones[j].placed);
@@ -196,6 +198,7 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
     }
     std::sort(obstacles.begin(), obstacles.end());
     for (const auto& [lower, j] : obstacles) {
+      limits::checkpoint();  // issue #13: per-input budget
       if (best && lower >= *best) break;  // cannot beat the current first contact (ties keep the earlier)
       if (auto h = detail3d::drop_time(*views[i], *views[j], false, best)) {
         if (!best || h->t < *best) {

@@ -105,7 +105,7 @@ TEST_CASE("per-input budget: a corpus layout over its memory budget is undecided
   std::exception_ptr ep;
   bool limited = false;
   {
-    L::BudgetScope scope(L::Budget{0, 2 << 20});
+    L::BudgetScope scope(L::Budget{0, 64 << 10});
     try {
       for (certify::Layout& lay : certify::read_layouts(rq)) certify::certify(lay, certify::Options{});
     } catch (const L::LimitExceeded&) {
@@ -120,7 +120,7 @@ TEST_CASE("per-input budget: a corpus layout over its memory budget is undecided
     try {
       std::rethrow_exception(ep);
     } catch (const std::bad_alloc& e) {
-      CHECK(L::to_error(e).message() == "input memory limit of 2 MiB reached");
+      CHECK(L::to_error(e).message() == "input memory limit of 64 KiB reached");
     }
   }
   // the same input within a generous budget: certified (exact_check.csv: swim's record is feasible)

@@ -35,6 +35,11 @@ has_jobs() {  # SUBCOMMAND: does it take --jobs? (asked once per subcommand)
 # One run: stdout to $TMPD/out.K, exit code to $TMPD/rc.K, written files copied to $TMPD/file.K.N
 one_run() {  # K ARGS...
   local k="$1"; shift
+  local p0="" n0=0 a0
+  for a0 in "$@"; do  # every run starts from the same files: an output path's earlier content
+    case "$p0" in -o|--output|--svg|--emit-smt) [ -e "$TMPD/stale.$n0" ] && cp "$TMPD/stale.$n0" "$a0"; n0=$((n0+1));; esac
+    p0="$a0"
+  done
   if [ -e "$TMPD/stdin" ]; then "$BIN" "$@" < "$TMPD/stdin" > "$TMPD/out.$k" 2> "$TMPD/err.$k"; else "$BIN" "$@" > "$TMPD/out.$k" 2> "$TMPD/err.$k" < /dev/null; fi
   echo $? > "$TMPD/rc.$k"
   local prev="" n=0 a
@@ -59,8 +64,12 @@ with_jobs() {  # N ARGS...: ARGS with --jobs N (replacing a given --jobs value)
   printf '%s\0' "${out[@]}"
 }
 run() {
-  rm -f "$TMPD"/out.* "$TMPD"/rc.* "$TMPD"/err.* "$TMPD"/file.* "$TMPD/stdin"
-  local a sub="" timed=0
+  rm -f "$TMPD"/out.* "$TMPD"/rc.* "$TMPD"/err.* "$TMPD"/file.* "$TMPD"/stale.* "$TMPD/stdin"
+  local a sub="" timed=0 p1="" n1=0
+  for a in "$@"; do
+    case "$p1" in -o|--output|--svg|--emit-smt) [ "$a" != "-" ] && [ -f "$a" ] && cp "$a" "$TMPD/stale.$n1"; n1=$((n1+1));; esac
+    p1="$a"
+  done
   for a in "$@"; do
     [ "$a" = "-" ] && [ ! -e "$TMPD/stdin" ] && cat > "$TMPD/stdin"
     [ "$a" = "--time-limit" ] && timed=1

@@ -16,6 +16,7 @@
 #include "packoracle/certify_json.hpp"
 #include "packoracle/emit_smt.hpp"
 #include "packoracle/layout_formats.hpp"
+#include "packoracle/resource_limits.hpp"
 #include "packoracle/svg.hpp"
 #include "src/cli/batch_list.hpp"
 #include "src/cli/commands.hpp"
@@ -33,6 +34,7 @@ struct CertOpts {
   std::string spacing = "0", margin = "0", format = "json", svg, smt, batch, output = "-", shard;
   bool resume = false;
   int jobs = 1, mpfr_bits = 256;
+  std::string input_seconds, input_bytes;  // --input-time-limit / --input-memory-limit (issue #13)
 };
 
 certify::Options make_options(const CertOpts& o) {
@@ -90,6 +92,14 @@ std::vector<std::pair<Layout, Report>> run_one(const std::string& path, const st
   return out;
 }
 
+// The per-input budget of --batch (issue #13): each input gets its own deadline and memory.
+limits::Budget input_budget(const CertOpts& o) {
+  limits::Budget b;
+  if (!o.input_seconds.empty()) b.seconds = std::stod(o.input_seconds);
+  if (!o.input_bytes.empty()) b.bytes = limits::parse_bytes(o.input_bytes);
+  return b;
+}
+
 OrderedJson error_doc(const Error& e) {
   OrderedJson err = OrderedJson::object();
   err["code"] = to_string(e.code());
@@ -113,7 +123,17 @@ EntryResult certify_entry(const BatchEntry& j, const CertOpts& o, const certify:
     doc["error"] = error_doc(e);
     res.text = doc.dump() + "\n";
   };
+  auto limit_line = [&](const Error& e) {  // a limit: this input is undecided, the batch goes on
+    OrderedJson doc = OrderedJson::object();
+    doc["file"] = j.layout;
+    doc["verdict"] = "undecided";
+    doc["error"] = error_doc(e);
+    res.text = doc.dump() + "\n";
+    res.worst = 1;
+    res.summary = "undecided (" + e.message() + ")";
+  };
   try {
+    limits::BudgetScope scope(input_budget(o));  // per-input limits (issue #13)
     for (auto& [L, r] : run_one(j.layout_abs, j.instance_abs, o, co)) {
       OrderedJson doc = OrderedJson::object();
       doc["file"] = j.layout;
@@ -124,14 +144,14 @@ EntryResult certify_entry(const BatchEntry& j, const CertOpts& o, const certify:
       res.worst = std::max(res.worst, w);
       res.summary += std::string(res.summary.empty() ? "" : ",") + certify::to_string(r.verdict);
     }
+  } catch (const limits::LimitExceeded& e) {
+    limit_line(e);
   } catch (const Error& e) {
     error_line(e);
     res.worst = exit_code_for(e.code()) == ExitCode::undecided ? 1 : 3;  // a limit is undecided (exit 4)
     res.summary = std::string("error ") + to_string(e.code());
-  } catch (const std::bad_alloc&) {
-    error_line(Error(ErrorCode::resource_limit, "out of memory"));
-    res.worst = 1;
-    res.summary = "undecided (out of memory)";
+  } catch (const std::bad_alloc& e) {
+    limit_line(limits::to_error(e));
   } catch (const std::exception& e) {  // never let an exception escape a worker thread
     error_line(Error(ErrorCode::internal, e.what()));
     res.worst = 3;
@@ -284,6 +304,10 @@ void add_certify_command(CLI::App& app, Runner& runner) {
   sub->add_option("--shard", o->shard, "I/N: certify only the LIST entries k with k mod N = I (k counts entries from 0; docs/distributed.md)");
   sub->add_flag("--resume", o->resume, "keep the results already in -o FILE, certify the rest, append each as it is done");
   sub->add_option("--jobs", o->jobs, "threads for --batch (output is byte-identical to --jobs 1)")->check(CLI::Range(1, 256));
+  sub->add_option("--input-time-limit", o->input_seconds, "--batch: SECONDS per input; past it that input is undecided (resource_limit) and the batch goes on")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--input-memory-limit", o->input_bytes, "--batch: BYTES of counted memory per input (suffix K/M/G/T); past it that input is undecided")
+      ->check(CLI::Validator([](std::string& s) { try { limits::parse_bytes(s); return std::string(); } catch (const Error& e) { return e.message(); } }, "BYTES"));
   sub->add_option("--mpfr-bits", o->mpfr_bits, "precision of the cos/sin enclosures for angles that are not multiples of 90 (default 256)")
       ->check(CLI::Range(64, 100000));
   sub->add_option("-o,--output", o->output, "output file (- = stdout)");

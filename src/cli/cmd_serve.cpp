@@ -271,7 +271,7 @@ Invocation translate(const std::string& line, const Json& req, CLI::App& root) {
 // ---- running one invocation -------------------------------------------------------------------
 // Each --jobs slot owns a worker: a fresh single-threaded packoracle process (exec'd with the
 // hidden `serve --worker-fd`). Per request the worker forks, and the child enters the CLI's own
-// main() with the request's argv, stdout/stderr on memory files, in the request's directory: a
+// run_command_line() (what main calls) with the request's argv, stdout/stderr on memory files, in the request's directory: a
 // process exactly like `packoracle ARGV` run there, without paying an exec per request. A fork of
 // a single-threaded process is safe; the multithreaded server itself only ever fork+execs.
 struct Outcome {
@@ -363,7 +363,6 @@ std::string read_memfd(int fd) {
 }  // namespace
 }  // namespace packoracle::cli
 
-int main(int argc, char** argv);  // the CLI's entry point (main.cpp), entered by request processes
 
 namespace packoracle::cli {
 namespace {
@@ -420,7 +419,7 @@ Outcome execute(const std::vector<std::string>& argv_in, const std::vector<std::
       struct rlimit rl{m, m};
       setrlimit(RLIMIT_AS, &rl);
     }
-    const int rc = ::main(static_cast<int>(args.size()), cargv.data());
+    const int rc = run_command_line(static_cast<int>(args.size()), cargv.data());
     std::cout.flush();
     std::cerr.flush();
     std::fflush(nullptr);

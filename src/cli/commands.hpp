@@ -23,6 +23,9 @@ inline void add_numbers_option(CLI::App* sub, std::string& value) {
       ->default_val("decimal");
 }
 
+// The whole command line (main.cpp): parses argv, runs the subcommand, returns the exit code.
+int run_command_line(int argc, char** argv);
+
 void add_validate_command(CLI::App& app, Runner& runner);
 void add_geometry2d_commands(CLI::App& app, Runner& runner);  // nfp, ifp, feasible (cmd_geometry2d.cpp)
 void add_certify_command(CLI::App& app, Runner& runner);      // certify (cmd_certify.cpp)

@@ -73,7 +73,8 @@ static std::optional<double> parse_seconds(const std::string& s) {
   return v;
 }
 
-int main(int argc, char** argv) {
+// The whole command line, also entered by serve's request processes (cmd_serve.cpp).
+int packoracle::cli::run_command_line(int argc, char** argv) {
   CLI::App app{"packoracle: exact-arithmetic oracle for irregular 2D nesting and 3D stone packing"};
   app.set_version_flag("--version", std::string("packoracle ") + PACKORACLE_VERSION);
   app.require_subcommand(1);
@@ -157,3 +158,5 @@ int main(int argc, char** argv) {
     return static_cast<int>(ExitCode::internal);
   }
 }
+
+int main(int argc, char** argv) { return packoracle::cli::run_command_line(argc, argv); }

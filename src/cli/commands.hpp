@@ -28,6 +28,7 @@ void add_geometry2d_commands(CLI::App& app, Runner& runner);  // nfp, ifp, feasi
 void add_certify_command(CLI::App& app, Runner& runner);      // certify (cmd_certify.cpp)
 void add_geometry3d_commands(CLI::App& app, Runner& runner);  // mesh-check, proxy-check, heightmap-check, certify3d (cmd_mesh.cpp)
 void add_certify3d_command(CLI::App& app, Runner& runner);    // certify3d (cmd_certify3d.cpp)
+void add_settle_commands(CLI::App& app, Runner& runner);      // settle, stability (cmd_settle.cpp)
 // Each is defined exactly once in its cmd_*.cpp and linked normally (no weak stubs, issue #14):
 // a missing file is a link error, never a binary without the subcommand.
 

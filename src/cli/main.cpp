@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   cli::add_geometry2d_commands(app, runner);
   cli::add_certify_command(app, runner);
   cli::add_geometry3d_commands(app, runner);
+  cli::add_settle_commands(app, runner);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

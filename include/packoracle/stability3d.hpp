@@ -1,0 +1,69 @@
+// packoracle/stability3d.hpp — the exact rigid-block equilibrium verdict of a pile (§2.7, issue #10;
+// docs/stability.md).
+// Number model: exact rationals. Contacts as in settle3d.hpp; masses = exact mesh volume × density;
+// centres of mass exact. Friction pyramids have rational generators, proved inscribed in /
+// circumscribed about the Coulomb cone |f_t| ≤ μ f_n by exact inequalities. The LP is solved by
+// QSopt_ex (exact); its λ and Farkas vectors are re-verified here in exact rationals.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "packoracle/settle3d.hpp"
+#include "packoracle/shape.hpp"
+
+namespace packoracle {
+
+enum class StabilityVerdict { admissible, not_admissible, undecided };
+const char* to_string(StabilityVerdict v);
+
+struct StabilityOptions {
+  Rational friction = 0;                 // μ ≥ 0
+  Rational density = 1;                  // mass = density × exact volume (gravity g = 1 along −z)
+  std::vector<std::string> fixed;        // ids of fixed stones (floor and walls are always fixed)
+  unsigned facets = 8;                   // pyramid generators per contact point (even, ≥ 4)
+  double time_limit_seconds = 0;         // per LP (0 = none); a limit gives undecided
+};
+
+struct StoneBalance {
+  std::string id;
+  bool fixed = false;
+  Rational mass;
+  Point3 com;
+  // §2.7 gate: the xy projection of the COM in the convex hull of the support contact points (those
+  // whose normal into the stone has a positive z component), exact.
+  std::size_t support_points = 0;
+  bool com_over_support = false;
+  Ring support_hull;                         // CCW (1 or 2 points when degenerate)
+  std::optional<std::pair<Point2, Point2>> witness_edge;  // COM strictly right of this hull edge
+};
+
+struct PyramidLp {
+  bool solved = false;           // false: solver limit
+  bool feasible = false;
+  bool verified = false;         // the certificate passed the exact re-check
+  Rational objective;            // Σ slack at the optimum
+  std::vector<Rational> lambda;  // feasible: generator weights
+  std::vector<Rational> farkas;  // infeasible: one value per equation row
+  double seconds = 0;
+};
+
+struct StabilityReport {
+  StabilityVerdict verdict = StabilityVerdict::undecided;
+  std::string reason;
+  std::vector<StoneBalance> stones;
+  std::vector<Contact> contacts;
+  std::vector<std::size_t> free_stones;   // equation rows 6k..6k+5 belong to free_stones[k]
+  std::size_t rows = 0, columns = 0;      // of the equilibrium system A λ = b (without slacks)
+  PyramidLp inscribed, circumscribed;
+  // Feasible inscribed LP: the resultant force at each contact point (contact, point) on stone `a`.
+  std::vector<std::vector<Point3>> forces;
+  // Friction bracket: the inscribed pyramids contain the Coulomb cones of friction² ≥ mu_in_sq and
+  // the circumscribed ones lie inside those of friction² ≤ mu_out_sq (exact, over all contacts).
+  Rational mu_in_sq, mu_out_sq;
+};
+
+StabilityReport stability(const Scene& scene, const StabilityOptions& options);
+OrderedJson to_json(const StabilityReport& r, const Scene& scene, const StabilityOptions& options);
+
+}  // namespace packoracle

@@ -1,0 +1,31 @@
+// Private: the one wrapper of the exact LP solver QSopt_ex (issue #10; docs/stability.md §LP).
+// Number model: exact rationals in and out. The solver's answers are NOT trusted: stability.cpp
+// re-verifies every λ and every Farkas vector exactly.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "packoracle/rational.hpp"
+
+namespace packoracle::detail3d {
+
+struct SparseEntry {
+  std::size_t row, col;
+  Rational value;
+};
+
+struct FeasibilityResult {
+  enum class Status { feasible, infeasible, limit } status = Status::limit;
+  std::vector<Rational> x;  // feasible: λ ≥ 0 with A λ = b
+  std::vector<Rational> y;  // infeasible: Aᵀ y ≤ 0 and bᵀ y > 0 (Farkas)
+  Rational objective;       // optimum of the slack rewrite (0 iff feasible)
+  double seconds = 0;
+};
+
+// Is {λ ≥ 0 : A λ = b} nonempty? Solved as the always-feasible rewrite
+//   min Σ (s⁺ + s⁻)  s.t.  A λ + s⁺ − s⁻ = b,  λ, s⁺, s⁻ ≥ 0
+// (optimum 0: λ; optimum > 0: the optimal dual y is a Farkas vector). `entries` column-major or not.
+FeasibilityResult lp_feasibility(std::size_t rows, std::size_t cols, const std::vector<SparseEntry>& entries,
+                                 const std::vector<Rational>& b, double time_limit_seconds = 0);
+
+}  // namespace packoracle::detail3d

@@ -1,0 +1,28 @@
+# settle / stability CLI contract (issue #10): exit codes, exact output keys, -o round trip.
+S="$FIX/settle"
+expect_exit 0 settle "$S/stack3_input.json" --order input
+expect_output_contains '"fixpoint": true'
+expect_output_contains '"rounds": 4'
+expect_output_contains '"motion": "translation only"'
+expect_exit 4 settle "$S/stack3_input.json" --order input --max-rounds 2
+expect_output_contains '"fixpoint": false'
+SETTLED="$S/.settled_cli_test.json"
+expect_exit 0 settle "$S/stack3_input.json" -o "$SETTLED"
+expect_exit 0 certify3d "$SETTLED"
+expect_output_contains '"drop_distance": "0"'
+expect_exit 0 settle "$SETTLED"
+expect_output_contains '"rounds": 1'
+rm -f "$SETTLED"
+expect_exit 2 settle "$S/stack3_input.json" --order sideways
+expect_exit 0 stability "$S/ramp.json" --friction 3/4 --fixed ramp
+expect_output_contains '"verdict": "admissible"'
+expect_output_contains '"forces"'
+expect_exit 1 stability "$S/ramp.json" --friction 0.7499 --fixed ramp
+expect_output_contains '"verdict": "not_admissible"'
+expect_output_contains '"farkas"'
+expect_exit 4 stability "$S/ramp_rot.json" --friction 3/4 --fixed ramp
+expect_output_contains '"verdict": "undecided"'
+expect_output_contains '"friction_bracket"'
+expect_exit 3 stability "$S/ramp.json" --friction 1 --fixed nosuchstone
+expect_output_contains '"code": "invalid_argument"'
+expect_exit 2 stability "$S/ramp.json"

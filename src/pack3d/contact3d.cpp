@@ -5,8 +5,6 @@
 // grouped by (normal direction, plane) and each group is reported by the vertices of its convex hull
 // (a force anywhere on the group is a convex combination of forces at those vertices).
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <set>
 #include <tuple>
@@ -86,7 +84,7 @@ std::vector<Point3> clip_by_triangle(std::vector<Point3> poly, const Point3* t, 
     const Point2 &e0 = q[e], &e1 = q[(e + 1) % 3];
     std::vector<Point3> out;
     const std::size_t n = poly.size();
-    auto side = [&](const Point3& p) { return orient(e0, e1, project(p, drop)) * s; };
+    auto side = [&](const Point3& p) -> Rational { return orient(e0, e1, project(p, drop)) * s; };
     if (n == 1) {
       if (sgn(side(poly[0])) >= 0) out = poly;
     } else if (n == 2) {  // a segment
@@ -171,7 +169,6 @@ bool triangle_contact(const Point3* ta, const Point3* tb, std::vector<Piece>& ou
       for (std::size_t j = 1; j < poly.size(); ++j)
         for (std::size_t k = j + 1; k < poly.size(); ++k)
           if (!is_zero(cross(sub(poly[j], poly[0]), sub(poly[k], poly[0])))) {
-            if (std::getenv("H8DBG")) for (auto& q : poly) fprintf(stderr, "[%s %s %s] ", to_string(q.x).c_str(), to_string(q.y).c_str(), to_string(q.z).c_str());
             return false;
           }
       return true;  // side-by-side faces meeting along an edge: the contact is seen by other faces
@@ -310,7 +307,7 @@ std::vector<Contact> view_contacts(const MeshView& A, const MeshView& B, bool& c
       if (!dbox_meet(ba, bb)) continue;
       const Point3 ta[3] = {ma.vertices[ma.faces[i][0]], ma.vertices[ma.faces[i][1]], ma.vertices[ma.faces[i][2]]};
       const Point3 tb[3] = {mb.vertices[mb.faces[j][0]], mb.vertices[mb.faces[j][1]], mb.vertices[mb.faces[j][2]]};
-      if (!triangle_contact(ta, tb, pieces)) { crossing = true; if (std::getenv("H8DBG")) for (auto* t : {ta, tb}) { for (int k = 0; k < 3; ++k) fprintf(stderr, "(%s %s %s) ", to_string(t[k].x).c_str(), to_string(t[k].y).c_str(), to_string(t[k].z).c_str()); fprintf(stderr, "\n"); } }
+      if (!triangle_contact(ta, tb, pieces)) crossing = true;
     }
   }
   return group_pieces(pieces);

@@ -1,5 +1,6 @@
 // QSopt_ex wrapper (issue #10). Pitfalls handled here: arrays come from its own allocator and are
-// sized columns + rows; its headers use an EXIT macro they do not define; QSexactStart is called once.
+// sized columns + rows; its headers use an EXIT macro they do not define; QSexactStart is called once
+// and would replace GMP's allocator (restored at once).
 #include "src/pack3d/lp_qsopt.hpp"
 
 #include <gmp.h>
@@ -29,6 +30,21 @@ namespace packoracle::detail3d {
 namespace {
 std::mutex g_mutex;  // QSopt_ex keeps global state: one solve at a time
 bool g_started = false;
+struct Alloc {
+  void* (*a)(size_t);
+  void* (*r)(void*, size_t, size_t);
+  void (*f)(void*, size_t);
+  void get() { mp_get_memory_functions(&a, &r, &f); }
+  void set() const { mp_set_memory_functions(a, r, f); }
+};
+Alloc g_gmp, g_qs;  // GMP's own allocator and the one QSexactStart installs
+// QSexactStart installs its own GMP allocator for every number of the process; it must run before
+// any GMP number exists (numbers allocated earlier would be freed by the wrong allocator), so it
+// runs as the first constructor of the program.
+__attribute__((constructor(101))) void start_qsopt() {
+  QSexactStart();
+  g_started = true;
+}
 }  // namespace
 
 FeasibilityResult lp_feasibility(std::size_t rows, std::size_t cols, const std::vector<SparseEntry>& entries,
@@ -38,10 +54,15 @@ FeasibilityResult lp_feasibility(std::size_t rows, std::size_t cols, const std::
   const auto t0 = std::chrono::steady_clock::now();
   FeasibilityResult res;
   mpq_QSprob p = mpq_QScreate_prob("stability", QS_MIN);
-  if (!p) throw Error(ErrorCode::internal, "QSopt_ex: cannot create a problem");
+  if (!p) {
+    g_gmp.set();
+    throw Error(ErrorCode::internal, "QSopt_ex: cannot create a problem");
+  }
   struct Free {
     mpq_QSprob p;
-    ~Free() { mpq_QSfree_prob(p); }
+    ~Free() {
+      if (p) mpq_QSfree_prob(p);
+    }
   } guard{p};
   mpq_t zero, one, inf, v;
   mpq_init(zero), mpq_init(one), mpq_init(inf), mpq_init(v);
@@ -96,6 +117,8 @@ FeasibilityResult lp_feasibility(std::size_t rows, std::size_t cols, const std::
   mpq_EGlpNumFreeArray(x);
   mpq_EGlpNumFreeArray(y);
   mpq_clear(zero), mpq_clear(one), mpq_clear(inf), mpq_clear(v);
+  mpq_QSfree_prob(p);
+  guard.p = nullptr;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -80,6 +80,7 @@ struct Pyramid {
 // docs/stability.md §pyramids); every claim is checked exactly (throws internal if one fails).
 Pyramid pyramid(const Point3& n, const Rational& mu, const std::vector<Point2>& P, bool circumscribed) {
   const Rational N = dot(n, n), R2 = mu * mu * N;
+  if (sgn(R2) == 0) return Pyramid{{n}, 1};  // μ = 0: the normal ray alone is the cone
   const Rational ax = abs(n.x), ay = abs(n.y), az = abs(n.z);
   const Point3 axis = (ax <= ay && ax <= az) ? Point3{1, 0, 0} : (ay <= az ? Point3{0, 1, 0} : Point3{0, 0, 1});
   const Point3 e1 = cross(n, axis), e2 = cross(n, e1);
@@ -120,7 +121,6 @@ Pyramid pyramid(const Point3& n, const Rational& mu, const std::vector<Point2>& 
     }
     first = false;
   }
-  if (sgn(R2) == 0) py.gens = {n}, py.ratio = 1;  // μ = 0: the normal ray alone is the cone
   return py;
 }
 

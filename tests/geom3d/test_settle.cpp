@@ -2,7 +2,7 @@
 // Oracles: hand-derived exact poses / contact polygons; the drop distance and overlap of the settled
 // scene re-checked with certify3d's independent pieces (drop_against, classify_pair).
 #include <catch2/catch.hpp>
-#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
 
 #include "packoracle/certify3d.hpp"
 #include "packoracle/settle3d.hpp"
@@ -86,7 +86,10 @@ TEST_CASE("settle: contact polygons of the settled stack are exact", "[settle][c
   // base on the floor: the unit square
   std::size_t floor_contacts = 0;
   for (const Contact& c : r.contacts)
-    if (c.a == base && c.other == ContactOther::floor) ++floor_contacts, CHECK(c.points.size() == 4);
+    if (c.a == base && c.other == ContactOther::floor) {
+      ++floor_contacts;
+      CHECK(c.points.size() == 4);
+    }
   CHECK(floor_contacts == 1);
 }
 

@@ -38,19 +38,20 @@ struct Alloc {
   void set() const { mp_set_memory_functions(a, r, f); }
 };
 Alloc g_gmp, g_qs;  // GMP's own allocator and the one QSexactStart installs
-// QSexactStart installs its own GMP allocator for every number of the process; it must run before
-// any GMP number exists (numbers allocated earlier would be freed by the wrong allocator), so it
-// runs as the first constructor of the program.
-__attribute__((constructor(101))) void start_qsopt() {
-  QSexactStart();
-  g_started = true;
-}
 }  // namespace
 
 FeasibilityResult lp_feasibility(std::size_t rows, std::size_t cols, const std::vector<SparseEntry>& entries,
                                  const std::vector<Rational>& b, double time_limit_seconds) {
   std::lock_guard<std::mutex> lock(g_mutex);
-  if (!g_started) QSexactStart(), g_started = true;
+  if (!g_started) {
+    // QSexactStart installs its own GMP allocator (not thread-safe, and our numbers allocated
+    // before it would be freed by it): GMP's own allocator is restored at once.
+    g_gmp.get();
+    QSexactStart();
+    g_qs.get();
+    g_gmp.set();
+    g_started = true;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   FeasibilityResult res;
   mpq_QSprob p = mpq_QScreate_prob("stability", QS_MIN);

@@ -35,6 +35,7 @@ void add_serve_command(CLI::App& app, Runner& runner);        // serve (cmd_serv
 void add_merge_command(CLI::App& app, Runner& runner);        // merge (cmd_merge.cpp, issue #9)
 void add_diff_command(CLI::App& app, Runner& runner);         // diff nfp | ifp (cmd_diff.cpp, issue #8)
 void add_nest_command(CLI::App& app, Runner& runner);         // nest (cmd_nest.cpp, issue #8)
+void add_settle_commands(CLI::App& app, Runner& runner);      // settle, stability (cmd_settle.cpp)
 // Each is defined exactly once in its cmd_*.cpp and linked normally (no weak stubs, issue #14):
 // a missing file is a link error, never a binary without the subcommand.
 

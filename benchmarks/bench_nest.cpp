@@ -16,7 +16,7 @@
 #include "benchmarks/esicup.hpp"
 #include "packoracle/certify2d.hpp"
 #include "packoracle/nest.hpp"
-#include "packoracle/nest_io.hpp"
+#include "packoracle/nest_json.hpp"
 
 using namespace packoracle;
 

@@ -64,6 +64,6 @@ struct StabilityReport {
 };
 
 StabilityReport stability(const Scene& scene, const StabilityOptions& options);
-OrderedJson to_json(const StabilityReport& r, const Scene& scene, const StabilityOptions& options);
+// JSON writer: packoracle/stability_json.hpp (src/io/stability_json.cpp).
 
 }  // namespace packoracle

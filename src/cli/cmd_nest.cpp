@@ -7,7 +7,7 @@
 
 #include "packoracle/layout_formats.hpp"
 #include "packoracle/nest.hpp"
-#include "packoracle/nest_io.hpp"
+#include "packoracle/nest_json.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "packoracle/settle3d.hpp"
-#include "packoracle/stability3d.hpp"
+#include "packoracle/stability_json.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {

@@ -5,7 +5,7 @@
 #include <map>
 
 #include "packoracle/error.hpp"
-#include "packoracle/nest_io.hpp"
+#include "packoracle/nest_json.hpp"
 
 namespace packoracle::nest {
 

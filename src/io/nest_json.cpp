@@ -7,7 +7,7 @@
 
 #include "packoracle/certify_json.hpp"
 #include "packoracle/error.hpp"
-#include "packoracle/nest_io.hpp"
+#include "packoracle/nest_json.hpp"
 #include "packoracle/svg.hpp"
 
 namespace packoracle::nest {

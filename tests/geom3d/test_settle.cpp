@@ -5,7 +5,7 @@
 #include <rapidcheck/catch.h>
 
 #include "packoracle/certify3d.hpp"
-#include "packoracle/settle3d.hpp"
+#include "packoracle/settle_json.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;

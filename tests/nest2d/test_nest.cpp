@@ -5,7 +5,7 @@
 #include "packoracle/certify2d.hpp"
 #include "packoracle/layout_formats.hpp"
 #include "packoracle/nest.hpp"
-#include "packoracle/nest_io.hpp"
+#include "packoracle/nest_json.hpp"
 #include "src/nest2d/feasible_internal.hpp"
 #include "tests/test_support.hpp"
 

@@ -12,7 +12,7 @@
 #include "packoracle/layout_formats.hpp"
 #include "packoracle/nest.hpp"
 #include "packoracle/nest2d.hpp"
-#include "packoracle/nest_io.hpp"
+#include "packoracle/nest_json.hpp"
 #include "packoracle/predicates.hpp"
 #include "tests/test_support.hpp"
 

@@ -1,4 +1,4 @@
-// packoracle/nest_io.hpp — instance reader and result writers of `packoracle nest` (issue #8,
+// packoracle/nest_json.hpp — instance reader and result writers of `packoracle nest` (issue #8,
 // docs/nest.md §6). The kernel (nest.hpp) builds a typed NestResult; these only read and format.
 // Number model: exact rationals; output numbers are "p/q" strings with a double beside them, except
 // in the jagua-rs solution, whose numbers are JSON decimal literals (exact: every finite decimal is

@@ -5,6 +5,7 @@
 #include <rapidcheck/catch.h>
 
 #include "packoracle/certify3d.hpp"
+#include "packoracle/scene3d_json.hpp"
 #include "packoracle/settle_json.hpp"
 #include "tests/test_support.hpp"
 

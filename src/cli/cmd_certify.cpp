@@ -20,6 +20,7 @@
 #include "packoracle/svg.hpp"
 #include "src/cli/batch_list.hpp"
 #include "src/cli/commands.hpp"
+#include "src/cli/error_document.hpp"
 
 namespace packoracle::cli {
 
@@ -100,14 +101,6 @@ limits::Budget input_budget(const CertOpts& o) {
   return b;
 }
 
-OrderedJson error_doc(const Error& e) {
-  OrderedJson err = OrderedJson::object();
-  err["code"] = to_string(e.code());
-  err["message"] = e.message();
-  err["item"] = e.item() ? OrderedJson(*e.item()) : OrderedJson(nullptr);
-  err["vertex"] = e.vertex() ? OrderedJson(*e.vertex()) : OrderedJson(nullptr);
-  return err;
-}
 
 // One LIST entry's JSON Lines (one line per layout, or one error line) and its rank.
 struct EntryResult {
@@ -120,14 +113,14 @@ EntryResult certify_entry(const BatchEntry& j, const CertOpts& o, const certify:
   auto error_line = [&](const Error& e) {
     OrderedJson doc = OrderedJson::object();
     doc["file"] = j.layout;
-    doc["error"] = error_doc(e);
+    doc["error"] = error_body(e);
     res.text = doc.dump() + "\n";
   };
   auto limit_line = [&](const Error& e) {  // a limit: this input is undecided, the batch goes on
     OrderedJson doc = OrderedJson::object();
     doc["file"] = j.layout;
     doc["verdict"] = "undecided";
-    doc["error"] = error_doc(e);
+    doc["error"] = error_body(e);
     res.text = doc.dump() + "\n";
     res.worst = 1;
     res.summary = "undecided (" + e.message() + ")";

@@ -1,5 +1,6 @@
 // The typed error document {"error": {"code", "message", "item", "vertex"}} exactly as the CLI
-// prints it (main.cpp report(); docs/formats.md "Error document"), for serve and merge (issue #9).
+// prints it (docs/formats.md "Error document"): the one builder, used by main.cpp, certify --batch,
+// serve and merge.
 #pragma once
 #include <string>
 

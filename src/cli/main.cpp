@@ -12,31 +12,20 @@
 #include "packoracle/json_io.hpp"
 #include "packoracle/resource_limits.hpp"
 #include "src/cli/commands.hpp"
+#include "src/cli/error_document.hpp"
 
 using namespace packoracle;
 
 static void report(const Error& e) {
-  OrderedJson err = OrderedJson::object();
-  err["code"] = to_string(e.code());
-  err["message"] = e.message();
-  err["item"] = e.item() ? OrderedJson(*e.item()) : OrderedJson(nullptr);
-  err["vertex"] = e.vertex() ? OrderedJson(*e.vertex()) : OrderedJson(nullptr);
-  OrderedJson doc = OrderedJson::object();
-  doc["error"] = std::move(err);
-  write_text_file("-", dump(doc));  // claims the output first (issue #14 item 9)
-  std::cerr << "packoracle: error: " << escape_for_display(e.what()) << "\n";
+  write_text_file("-", cli::error_document_text(e));  // claims the output first (issue #14 item 9)
+  std::cerr << cli::error_stderr_text(e);
 }
 
 // The one document of a run stopped by a limit: {"verdict": "undecided", "error": {resource_limit}}.
 static std::string undecided_document(const std::string& message) {
   OrderedJson doc = OrderedJson::object();
   doc["verdict"] = "undecided";
-  OrderedJson err = OrderedJson::object();
-  err["code"] = to_string(ErrorCode::resource_limit);
-  err["message"] = message;
-  err["item"] = nullptr;
-  err["vertex"] = nullptr;
-  doc["error"] = std::move(err);
+  doc["error"] = cli::error_body(Error(ErrorCode::resource_limit, message));
   return dump(doc);
 }
 

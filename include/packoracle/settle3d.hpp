@@ -76,11 +76,4 @@ struct SettleReport {
 // max_rounds rounds (fixpoint = false). Throws invalid_argument for an invalid stone mesh.
 SettleReport settle(Scene& scene, const SettleOptions& options = {});
 
-// The scene document (docs/certify3d.md format) of `scene` with its current exact poses; mesh paths
-// are written relative to `out_dir` (the folder of the document; "" = as written in the input).
-OrderedJson scene_document(const Scene& scene, const std::optional<std::string>& out_dir = std::nullopt);
-// `packoracle settle` report (docs/stability.md §settle output).
-OrderedJson to_json(const SettleReport& r, const Scene& scene);
-OrderedJson contacts_json(const std::vector<Contact>& contacts, const Scene& scene);
-
 }  // namespace packoracle

@@ -64,6 +64,5 @@ struct StabilityReport {
 };
 
 StabilityReport stability(const Scene& scene, const StabilityOptions& options);
-OrderedJson to_json(const StabilityReport& r, const Scene& scene, const StabilityOptions& options);
 
 }  // namespace packoracle

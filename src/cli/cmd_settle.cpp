@@ -6,8 +6,8 @@
 //     1 not admissible (exact Farkas certificate), 4 undecided.
 #include <filesystem>
 
-#include "packoracle/settle3d.hpp"
-#include "packoracle/stability3d.hpp"
+#include "packoracle/settle3d_json.hpp"
+#include "packoracle/stability3d_json.hpp"
 #include "src/cli/commands.hpp"
 
 namespace packoracle::cli {

@@ -1,7 +1,7 @@
 // SettleReport / contacts / settled scene -> JSON (issue #10; docs/stability.md §settle output).
 #include <filesystem>
 
-#include "packoracle/settle3d.hpp"
+#include "packoracle/settle3d_json.hpp"
 
 namespace packoracle {
 

@@ -1,5 +1,5 @@
 // StabilityReport -> JSON (issue #10; docs/stability.md §stability output).
-#include "packoracle/stability3d.hpp"
+#include "packoracle/stability3d_json.hpp"
 
 #include <cmath>
 

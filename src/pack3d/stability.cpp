@@ -42,7 +42,9 @@ Rational sqrt_bound(const Rational& q, bool upper) {
     mpz_class n, d;
     mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
     mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
-    return Rational(n, d);
+    Rational r(n, d);
+    r.canonicalize();
+    return r;
   }
   const double s = std::sqrt(to_double(q));
   const double scale2 = std::ldexp(1.0, 40 - std::ilogb(s > 0 ? s : 1.0));
@@ -65,6 +67,7 @@ std::vector<Point2> circle_points(unsigned k) {
     }
     const double th = 2 * pi * j / k;
     Rational t(mpz_class(static_cast<long>(std::llround(std::tan(th / 2) * 1048576.0))), mpz_class(1048576));
+    t.canonicalize();  // gmpxx's (num, den) constructor does not: non-canonical data broke == and QSopt_ex
     const Rational d = 1 + t * t;
     out.push_back({(1 - t * t) / d, 2 * t / d});
   }
@@ -183,12 +186,23 @@ bool verify_farkas(const System& s, const std::vector<Rational>& y) {
   return sgn(by) > 0;
 }
 
-PyramidLp solve(const System& s, double limit) {
+PyramidLp solve(const System& s, double limit, std::string& note) {
   PyramidLp out;
   const detail3d::FeasibilityResult r = detail3d::lp_feasibility(s.rows, s.cols.size(), s.entries, s.b, limit);
   out.seconds = r.seconds;
   out.objective = r.objective;
-  if (r.status == detail3d::FeasibilityResult::Status::limit) return out;
+  if (r.status == detail3d::FeasibilityResult::Status::limit) {
+    // QSopt_ex may reject a basis it solved exactly (status 6): its candidates still decide the LP
+    // when they pass the exact checks (a verified λ or Farkas y is a proof, whoever found it).
+    if (verify_feasible(s, r.x)) {
+      out.solved = out.feasible = out.verified = true, out.lambda = r.x;
+    } else if (verify_farkas(s, r.y)) {
+      out.solved = out.verified = true, out.farkas = r.y;
+    } else if (note.empty()) {
+      note = r.note.empty() ? "LP time limit reached" : r.note;
+    }
+    return out;
+  }
   out.solved = true;
   out.feasible = r.status == detail3d::FeasibilityResult::Status::feasible;
   if (out.feasible) out.lambda = r.x, out.verified = verify_feasible(s, r.x);
@@ -288,7 +302,8 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
   }
   const System si = build_system(rep, row_of, in);
   rep.rows = si.rows, rep.columns = si.cols.size();
-  rep.inscribed = solve(si, opt.time_limit_seconds);
+  std::string note;  // why an LP gave no answer (time limit, solver process died)
+  rep.inscribed = solve(si, opt.time_limit_seconds, note);
   if (rep.inscribed.solved && rep.inscribed.feasible) {
     if (!rep.inscribed.verified) throw Error(ErrorCode::internal, "QSopt_ex's force vector failed the exact check");
     rep.verdict = StabilityVerdict::admissible;
@@ -302,13 +317,13 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
     return rep;
   }
   const System so = build_system(rep, row_of, out);
-  rep.circumscribed = solve(so, opt.time_limit_seconds);
+  rep.circumscribed = solve(so, opt.time_limit_seconds, note);
   if (rep.circumscribed.solved && !rep.circumscribed.feasible) {
     if (!rep.circumscribed.verified) throw Error(ErrorCode::internal, "QSopt_ex's Farkas vector failed the exact check");
     rep.verdict = StabilityVerdict::not_admissible;
     return rep;
   }
-  if (!rep.inscribed.solved || !rep.circumscribed.solved) rep.reason = "LP time limit reached";
+  if (!rep.inscribed.solved || !rep.circumscribed.solved) rep.reason = note;
   else rep.reason = "feasible with the circumscribed pyramids, infeasible with the inscribed ones (see friction bracket)";
   return rep;
 }

@@ -26,3 +26,13 @@ expect_output_contains '"friction_bracket"'
 expect_exit 3 stability "$S/ramp.json" --friction 1 --fixed nosuchstone
 expect_output_contains '"code": "invalid_argument"'
 expect_exit 2 stability "$S/ramp.json"
+# certify3d --jobs 2 then stability, the LPs needing QSopt_ex's precision escalation (issue #10
+# regression: its allocator crashed the one or the other)
+expect_exit 0 certify3d "$S/arch.json" --jobs 2
+expect_exit 0 stability "$S/arch.json" --friction 0.3
+expect_output_contains '"verdict": "admissible"'
+expect_exit 1 stability "$S/overhang_500000001_1000000000.json" --friction 0.5 --fixed base
+expect_output_contains '"verdict": "not_admissible"'
+expect_exit 0 certify3d "$S/arch.json" --jobs 2
+expect_exit 1 stability "$S/point_off.json" --friction 1
+expect_output_contains '"farkas"'

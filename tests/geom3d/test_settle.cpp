@@ -5,7 +5,8 @@
 #include <rapidcheck/catch.h>
 
 #include "packoracle/certify3d.hpp"
-#include "packoracle/settle3d.hpp"
+#include "packoracle/scene3d_json.hpp"
+#include "packoracle/settle3d_json.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;

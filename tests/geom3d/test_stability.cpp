@@ -3,8 +3,12 @@
 // verifier written here: an ADMISSIBLE force set must balance every free stone exactly and lie in the
 // TRUE Coulomb cone (f·n ≥ 0, |f_t|² ≤ μ² f_n², no pyramid involved); a NOT_ADMISSIBLE Farkas vector
 // must be non-positive on the true cone of every contact (its dual-cone test) and positive on gravity.
-#include <catch2/catch.hpp>
+#include <gmp.h>
 
+#include <catch2/catch.hpp>
+#include <thread>
+
+#include "packoracle/certify3d.hpp"
 #include "packoracle/stability3d.hpp"
 #include "tests/test_support.hpp"
 
@@ -110,10 +114,8 @@ TEST_CASE("stability: a block on a ramp stands iff tan(alpha) = 3/4 <= mu", "[st
   CHECK(slope);
 }
 
-// KNOWN FAILURES (issue #10 open): on these LPs QSopt_ex answers undecided and then crashes when it
-// escalates its precision (its GMP allocator, see lp_qsopt.cpp). Build with -DPACKORACLE_KNOWN_FAILURES.
-#ifdef PACKORACLE_KNOWN_FAILURES
-// KNOWN FAILURE (hidden until fixed): QSopt_ex returns undecided / crashes on these LPs (issue #10 open).
+// Regression (issue #10): these LPs need QSopt_ex's precision escalation, which aborted in-process
+// (free(): invalid pointer in mpf_QSset_precision) once GMP's allocator was restored; now forked.
 TEST_CASE("stability: overhang, COM on / just past the support edge", "[stability]") {
   const StabilityReport edge = judge("overhang_1_2.json", "0", {"base"});
   CHECK(edge.verdict == StabilityVerdict::admissible);
@@ -131,7 +133,6 @@ TEST_CASE("stability: overhang, COM on / just past the support edge", "[stabilit
   CHECK(out.stones[1].witness_edge->second.x == 1);
 }
 
-// KNOWN FAILURE (hidden until fixed): see above.
 TEST_CASE("stability: two-block stack and three-block arch stand", "[stability]") {
   const StabilityReport s = judge("stack2.json", "0.3");
   CHECK(s.verdict == StabilityVerdict::admissible);
@@ -150,9 +151,6 @@ TEST_CASE("stability: two-block stack and three-block arch stand", "[stability]"
   CHECK(farkas_proves(b, Q("0.3")));
 }
 
-#endif
-
-#ifdef PACKORACLE_KNOWN_FAILURES  // same QSopt_ex failure (issue #10 open)
 TEST_CASE("stability: a stone on a point contact", "[stability]") {
   const StabilityReport p = judge("point.json", "0");
   REQUIRE(p.contacts.size() == 1);
@@ -164,7 +162,39 @@ TEST_CASE("stability: a stone on a point contact", "[stability]") {
   CHECK(farkas_proves(q, 1));
 }
 
-#endif
+// Regression (issue #10): QSopt_ex's allocator must never become the caller's, and solves from two
+// threads at once must not interfere (each runs in its own child process). Oracle: the hand-derived
+// verdicts above and the independent verifiers; GMP's memory functions compared by address.
+TEST_CASE("stability: two threads at once, caller's GMP allocator untouched", "[stability]") {
+  void* (*a0)(size_t);
+  void* (*r0)(void*, size_t, size_t);
+  void (*f0)(void*, size_t);
+  mp_get_memory_functions(&a0, &r0, &f0);
+  const Scene arch = read_scene(fixture("settle/arch.json"));
+  const Certify3dReport c_before = certify3d(arch, {2});  // certify3d --jobs 2 in the same process
+  StabilityReport r1, r2;
+  std::thread t1([&] { r1 = judge("overhang_500000001_1000000000.json", "0.5", {"base"}); });
+  std::thread t2([&] { r2 = judge("arch.json", "0.3"); });
+  t1.join(), t2.join();
+  CHECK(r1.verdict == StabilityVerdict::not_admissible);
+  CHECK(farkas_proves(r1, Q("0.5")));
+  CHECK(r2.verdict == StabilityVerdict::admissible);
+  CHECK(forces_balance(r2, Q("0.3")));
+  void* (*a1)(size_t);
+  void* (*r1f)(void*, size_t, size_t);
+  void (*f1)(void*, size_t);
+  mp_get_memory_functions(&a1, &r1f, &f1);
+  CHECK(a1 == a0);
+  CHECK(r1f == r0);
+  CHECK(f1 == f0);
+  const Certify3dReport c_after = certify3d(arch, {2});  // threads allocating GMP numbers after the solves
+  CHECK(c_before.feasible == c_after.feasible);
+  CHECK(c_after.counts.touching_pairs == c_before.counts.touching_pairs);
+  CHECK(c_after.counts.overlapping_pairs == 0);  // the arch's blocks touch, never overlap
+  // numbers made before and after the solves are freed by the same allocator (no crash)
+  const Rational big = Rational(mpz_class("123456789012345678901234567890")) / 7 * 3 / 11;
+  CHECK(big == Rational(mpz_class("52910052433862433814814814810")) / 11);
+}
 
 TEST_CASE("stability: a block wedged between two walls holds by friction only", "[stability]") {
   const StabilityReport w = judge("wedged.json", "0.5");

@@ -4,12 +4,17 @@
 // TRUE Coulomb cone (f·n ≥ 0, |f_t|² ≤ μ² f_n², no pyramid involved); a NOT_ADMISSIBLE Farkas vector
 // must be non-positive on the true cone of every contact (its dual-cone test) and positive on gravity.
 #include <gmp.h>
+#include <sys/wait.h>
+
+#include <cerrno>
 
 #include <catch2/catch.hpp>
 #include <thread>
 
 #include "packoracle/certify3d.hpp"
 #include "packoracle/stability3d.hpp"
+#include "packoracle/resource_limits.hpp"
+#include "src/pack3d/lp_qsopt.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;
@@ -222,4 +227,41 @@ TEST_CASE("stability: between the pyramids the verdict is undecided, with the fr
   const StabilityReport lo = judge("ramp_rot.json", "0.65", {"ramp"});
   CHECK(lo.verdict == StabilityVerdict::not_admissible);
   CHECK(farkas_proves(lo, Q("0.65")));
+}
+
+// The solver process (issue #10): the private LP wrapper directly. Oracle: a 2×3 system solved by
+// hand; past the input budget's deadline: a typed limit and no child left behind (no zombie).
+TEST_CASE("stability: LP child process answers, and is killed past the input deadline", "[stability]") {
+  using detail3d::SparseEntry;
+  // x0 + x1 = 1, x1 - x2 = 2, x ≥ 0: x1 ≤ 1 and x1 ≥ 2, infeasible (e.g. y = (-1, 1): Aᵀy =
+  // (-1, 0, -1) ≤ 0, bᵀy = 1 > 0). With b = (1, 1/2): x = (1/2, 1/2, 0) is feasible.
+  const std::vector<SparseEntry> a = {{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 2, -1}};
+  const detail3d::FeasibilityResult r = detail3d::lp_feasibility(2, 3, a, {1, 2});
+  REQUIRE(r.status == detail3d::FeasibilityResult::Status::infeasible);
+  REQUIRE(r.y.size() == 2);
+  const Rational c0 = r.y[0], c1 = r.y[0] + r.y[1], c2 = -r.y[1];  // Aᵀy by hand
+  CHECK(sgn(c0) <= 0);
+  CHECK(sgn(c1) <= 0);
+  CHECK(sgn(c2) <= 0);
+  CHECK(sgn(Rational(r.y[0] + 2 * r.y[1])) > 0);
+  const detail3d::FeasibilityResult f = detail3d::lp_feasibility(2, 3, a, {1, Rational(1, 2)});
+  REQUIRE(f.status == detail3d::FeasibilityResult::Status::feasible);
+  CHECK(f.x[0] + f.x[1] == 1);
+  CHECK(f.x[1] - f.x[2] == Rational(1, 2));
+  const std::vector<Rational> b{1, 2};
+  bool limit = false;
+  {
+    limits::BudgetScope scope(limits::Budget{1e-9, 0});  // no Catch macro inside: allocations refused
+    try {
+      detail3d::lp_feasibility(2, 3, a, b);
+    } catch (const limits::LimitExceeded&) {  // from checkpoint() while the child runs
+      limit = true;
+    } catch (const std::bad_alloc&) {  // AllocationRefused: the deadline passed before the fork
+      limit = true;
+    }
+  }
+  CHECK(limit);
+  errno = 0;
+  CHECK(::waitpid(-1, nullptr, WNOHANG) == -1);  // the killed child was reaped
+  CHECK(errno == ECHILD);
 }

@@ -115,6 +115,8 @@ def certify(layout, **options):
 
 from . import _bind3d  # noqa: E402  (mesh_check, certify3d)
 from ._bind3d import *  # noqa: E402,F401,F403
+from . import _bind_nest_settle  # noqa: E402  (nest, settle, stability)
+from ._bind_nest_settle import *  # noqa: E402,F401,F403
 
 
 def _fields_of(cls):

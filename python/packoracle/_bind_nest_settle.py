@@ -21,14 +21,16 @@ def nest(instance, input_format="auto", numbers="decimal", rule=None, spacing=0,
     placements (exact translations, rotations, placed polygons), unplaced, utilization,
     strip_length / density (strips), complete, and report (the in-process certify Report).
     ``instance``: a file path or an instance dict (jagua-rs/sparrow, Frahan or packoracle layout),
-    named ``source`` in the result. Options as the CLI's (rule "xy" | "yx", budget = --budget)."""
+    named ``source`` in the result (and, without a "name" key, named by source's file stem as the CLI
+    names a file). Options as the CLI's (rule "xy" | "yx", budget = --budget)."""
     args = (input_format, numbers, rule or "", spacing, margin, int(orders), int(seed), int(jobs), float(budget), int(angle_bits))
     if isinstance(instance, (str, bytes, os.PathLike)):
         return _core._nest_file(os.fsdecode(instance), *args, "")
     if not isinstance(instance, dict) and not hasattr(instance, "to_doc"):
         raise TypeError("an instance is a file path or an instance dict")
     with tempfile.TemporaryDirectory(prefix="packoracle-nest-") as d:  # read by the CLI's file reader
-        path = os.path.join(d, "instance.json")
+        # the file is named as `source` (a layout without "name" is named by the file's stem)
+        path = os.path.join(d, os.path.basename(os.fsdecode(source)) or "instance.json")
         with open(path, "w", encoding="utf-8") as f:
             f.write(dumps(instance))
         return _core._nest_file(path, *args, source)

@@ -74,7 +74,7 @@ PACKORACLE_PY_BIND(settle) {
       ROS(StoneBalance, witness_edge);
   pyb::class_<PyramidLp>(m, "PyramidLp", "one exact LP of the pyramid relaxation: lambda (feasible) or farkas")
       ROS(PyramidLp, solved) ROS(PyramidLp, feasible) ROS(PyramidLp, verified) ROS(PyramidLp, objective)
-      ROS(PyramidLp, lambda) ROS(PyramidLp, farkas) ROS(PyramidLp, seconds);
+      ROS(PyramidLp, lambda) .def_readonly("lambda_", &PyramidLp::lambda) ROS(PyramidLp, farkas) ROS(PyramidLp, seconds);
   pyb::class_<StabilityRun>(m, "StabilityReport", "the typed result of stability (stability3d.hpp; docs/stability.md)")
       ROS(StabilityRun, verdict) ROS(StabilityRun, reason) ROS(StabilityRun, stones) ROS(StabilityRun, contacts)
       ROS(StabilityRun, free_stones) ROS(StabilityRun, rows) ROS(StabilityRun, columns) ROS(StabilityRun, inscribed)

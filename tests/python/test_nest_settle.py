@@ -1,0 +1,224 @@
+"""packoracle.nest / settle / stability (issue #9, "the later nest/settle/stability").
+
+Oracles: hand-derived exact values (a strip nest whose bottom-left placements and strip length
+follow by hand, a cube dropped by exactly 5/2, static equilibrium of a block: Σ forces = its
+weight), the CLI's own stdout (byte identity of to_json()), typed errors for bad input.
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+import threading
+from fractions import Fraction as F
+
+import pytest
+
+import packoracle as po
+
+FIXTURES = os.environ.get("PACKORACLE_FIXTURES", os.path.join(os.path.dirname(__file__), "..", "fixtures"))
+NEST = os.path.join(FIXTURES, "nest")
+SETTLE = os.path.join(FIXTURES, "settle")
+CLI = os.environ.get("PACKORACLE_CLI")
+
+
+def strip_instance(demand=4):
+    # rectangles 5/2 x 1/2 (orientation 0 only) in a strip of height 1, rule xy (min x, then y)
+    return {"name": "hand", "strip_height": 1,
+            "items": [{"id": 0, "demand": demand, "allowed_orientations": [0.0],
+                       "shape": {"type": "rectangle", "data": {"x_min": 0, "y_min": 0, "width": F(5, 2), "height": "0.5"}}}]}
+
+
+def test_strip_nest_hand_derived():
+    # Bottom-left fill with min x first: (0,0), (0,1/2) fill the first column, then (5/2,0), (5/2,1/2).
+    # Strip length 5, density 4·(5/4) / (5·1) = 1.
+    r = po.nest(strip_instance())
+    assert isinstance(r, po.NestResult) and r.kind == po.LayoutKind.strip and r.rule == po.NestRule.xy
+    assert [p.translation for p in r.placements] == [(0, 0), (0, F(1, 2)), (F(5, 2), 0), (F(5, 2), F(1, 2))]
+    assert all(type(c) is F for p in r.placements for c in p.translation)
+    assert r.strip_length == 5 and type(r.strip_length) is F
+    assert r.strip_height == 1 and r.density == 1
+    assert r.placed_area == 5 and r.complete and r.unplaced == []
+    assert r.report.verdict == po.Verdict.feasible
+    assert r.placements[0].placed.area == F(5, 4)
+    # five parts: the fifth opens a third column, length 15/2, density 25/4 / (15/2) = 5/6
+    r5 = po.nest(strip_instance(5))
+    assert r5.strip_length == F(15, 2) and r5.density == F(5, 6)
+
+
+def test_nest_options_echo_and_spacing():
+    # spacing 1/2 between parts: columns at x = 0 and 3 (5/2 + 1/2), and only one part per column
+    # fits in height 1 (1/2 + 1/2 + 1/2 > 1): four columns, x = 0, 3, 6, 9; length 9 + 5/2 = 23/2
+    r = po.nest(strip_instance(), spacing="1/2")
+    assert r.options.spacing == F(1, 2)
+    assert [p.translation for p in r.placements] == [(0, 0), (3, 0), (6, 0), (9, 0)]
+    assert r.strip_length == F(23, 2)
+
+
+@pytest.mark.parametrize("name", sorted(os.listdir(NEST)))
+def test_nest_to_json_is_the_cli_stdout(name):
+    path = os.path.join(NEST, name)
+    r = po.nest(path)
+    assert r.report.verdict == po.Verdict.feasible
+    with open(path) as f:
+        doc = json.load(f)
+    r_doc = po.nest(doc, source=path)  # the dict read by the same reader: the same document
+    assert r_doc.to_json() == r.to_json()
+    if not CLI:
+        pytest.skip("PACKORACLE_CLI not set")
+    out = subprocess.run([CLI, "nest", path, "--quiet"], capture_output=True, text=True)
+    assert out.returncode in (0, 1), out.stderr
+    assert out.stdout == r.to_json()
+
+
+def test_nest_typed_errors():
+    with pytest.raises(po.InvalidArgument) as e:
+        po.nest({"something": 1})
+    assert e.value.code == "invalid_argument"
+    with pytest.raises(po.IoError):
+        po.nest(os.path.join(NEST, "no_such_file.json"))
+    with pytest.raises(po.InvalidArgument):
+        po.nest(strip_instance(), rule="zz")
+    with pytest.raises(po.NumberError):
+        po.nest(strip_instance(), spacing="nan")
+
+
+def cube_scene(z):
+    return {"container": {"box": {"min": [0, 0, 0], "max": [4, 4, 10]}},
+            "stones": [{"id": "c", "mesh": "cube.off", "pose": {"translation": [1, 1, z]}}]}
+
+
+def test_settle_cube_drops_exactly():
+    r = po.settle(cube_scene("5/2"), base_dir=SETTLE)
+    assert isinstance(r, po.SettleReport) and r.fixpoint
+    (s,) = r.stones
+    assert s.drop == F(5, 2) and type(s.drop) is F
+    assert s.translation == (1, 1, 0) and s.final_drop == 0 and s.overlapping is None
+    floor = [c for c in r.contacts if c.other == po.ContactOther.floor]
+    assert len(floor) == 1 and floor[0].kind == po.ContactKind.polygon
+    assert sorted(floor[0].points) == sorted((x, y, 0) for x in (1, 2) for y in (1, 2))
+    n = floor[0].normal
+    assert n[0] == 0 and n[1] == 0 and n[2] > 0
+    settled = json.loads(r.scene_document())
+    assert [F(str(v)) if not isinstance(v, str) else F(v) for v in settled["stones"][0]["pose"]["translation"]] == [1, 1, 0]
+    # a float height means its binary64 value: 0.1 drops by exactly 3602879701896397/2^55
+    r = po.settle(cube_scene(0.1), base_dir=SETTLE)
+    assert r.stones[0].drop == F(3602879701896397, 36028797018963968)
+
+
+def test_settle_stack_hand_derived():
+    # two unit cubes at z = 3 and z = 7/2 + ... : the lower falls 3, the upper lands on it
+    scene = {"container": {"box": {"min": [0, 0, 0], "max": [4, 4, 10]}},
+             "stones": [{"id": "low", "mesh": "cube.off", "pose": {"translation": [0, 0, 3]}},
+                        {"id": "high", "mesh": "cube.off", "pose": {"translation": [0, 0, "11/2"]}}]}
+    r = po.settle(scene, base_dir=SETTLE)
+    assert r.fixpoint
+    assert [s.drop for s in r.stones] == [3, F(9, 2)]
+    assert [s.translation[2] for s in r.stones] == [0, 1]
+
+
+@pytest.mark.parametrize("name", sorted(n for n in os.listdir(SETTLE) if n.endswith(".json")))
+def test_settle_to_json_is_the_cli_stdout(name):
+    path = os.path.join(SETTLE, name)
+    r = po.settle(path)
+    if not CLI:
+        pytest.skip("PACKORACLE_CLI not set")
+    out = subprocess.run([CLI, "settle", path], capture_output=True, text=True)
+    assert out.returncode in (0, 1, 4), out.stderr
+    assert out.stdout == r.to_json()
+    assert (out.returncode == 4) == (not r.fixpoint)
+
+
+def test_settle_typed_errors():
+    with pytest.raises(po.InvalidArgument):
+        po.settle(cube_scene(1), base_dir=SETTLE, order="random")
+    with pytest.raises(po.IoError):
+        po.settle(cube_scene(1), base_dir=os.path.join(SETTLE, "missing_dir"))
+    with pytest.raises(po.DocumentError):
+        po.settle({"stones": [], "bogus": 1}, base_dir=SETTLE)
+
+
+def test_gil_released_during_settle():
+    ticks = [0]
+    stop = threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            ticks[0] += 1
+
+    t = threading.Thread(target=spin)
+    t.start()
+    try:
+        before = ticks[0]
+        for _ in range(3):
+            po.settle(os.path.join(SETTLE, "arch.json"))
+        during = ticks[0] - before
+    finally:
+        stop.set()
+        t.join()
+    assert during > 0
+
+
+def test_stability_typed_errors():
+    # validated before any LP is solved
+    with pytest.raises(po.InvalidArgument):
+        po.stability(cube_scene(0), friction=-1, base_dir=SETTLE)
+    with pytest.raises(po.InvalidArgument):
+        po.stability(cube_scene(0), friction="1/2", density=0, base_dir=SETTLE)
+    with pytest.raises(po.InvalidArgument):
+        po.stability(cube_scene(0), friction="1/2", fixed=["nobody"], base_dir=SETTLE)
+    with pytest.raises(po.NumberError):
+        po.stability(cube_scene(0), friction="inf", base_dir=SETTLE)
+
+
+# The LP runs inside QSopt_ex, which aborts (free(): invalid pointer) at this HEAD in the CLI too
+# (docs/results.md, known failure; being fixed separately). A child interpreter runs each check so
+# an abort there is reported as xfail instead of killing pytest; once the LP works the asserts run.
+_CHILD = r"""
+import json, sys
+from fractions import Fraction as F
+import packoracle as po
+scene = {"container": {"box": {"min": [0, 0, 0], "max": [4, 4, 10]}},
+         "stones": [{"id": "c", "mesh": "cube.off", "pose": {"translation": [1, 1, 0]}}]}
+r = po.stability(scene, friction="1/2", base_dir=sys.argv[1])
+out = {"verdict": r.verdict.name, "forces": [[[str(c) for c in p] for p in f] for f in r.forces],
+       "mass": str(r.stones[0].mass), "com": [str(c) for c in r.stones[0].com],
+       "exact": all(type(x) is F for x in r.inscribed.lambda_)}
+print(json.dumps(out))
+"""
+
+
+def _stability_child(*args):
+    p = subprocess.run([sys.executable, "-c", _CHILD, *args],
+                       capture_output=True, text=True, env=os.environ)
+    if p.returncode < 0 or "free(): invalid pointer" in p.stderr:
+        pytest.xfail("stability's LP aborts inside QSopt_ex at this HEAD (known failure, the CLI too): %r" % p.stderr[-200:])
+    assert p.returncode == 0, p.stderr
+    return json.loads(p.stdout)
+
+
+def test_stability_block_on_floor_admissible():
+    out = _stability_child(SETTLE)
+    assert out["verdict"] == "admissible"
+    assert F(out["mass"]) == 1 and [F(c) for c in out["com"]] == [F(3, 2), F(3, 2), F(1, 2)]
+    # static equilibrium (independent of the LP): the contact forces sum to the weight (0, 0, 1)
+    total = [sum(F(p[i]) for f in out["forces"] for p in f) for i in range(3)]
+    assert total == [0, 0, 1]
+    assert out["exact"]
+
+
+@pytest.mark.parametrize("name", ["stack2.json", "overhang_1_2.json", "point.json"])
+def test_stability_to_json_is_the_cli_stdout(name):
+    if not CLI:
+        pytest.skip("PACKORACLE_CLI not set")
+    path = os.path.join(SETTLE, name)
+    code = ("import sys, packoracle as po; sys.stdout.write(po.stability(sys.argv[1], friction='1/2').to_json())")
+    p = subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True, env=os.environ)
+    if p.returncode < 0:
+        pytest.xfail("stability's LP aborts inside QSopt_ex at this HEAD (known failure, the CLI too)")
+    out = subprocess.run([CLI, "stability", path, "--friction", "1/2"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    # the LP wall time ("seconds") is the one field that differs between two runs of the CLI itself
+    wall = re.compile(r'"seconds": [-+0-9.e]+')
+    assert wall.sub('"seconds": T', out.stdout) == wall.sub('"seconds": T', p.stdout)
+    assert out.stdout.count('"seconds"') == 2

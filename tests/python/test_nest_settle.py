@@ -178,33 +178,54 @@ _CHILD = r"""
 import json, sys
 from fractions import Fraction as F
 import packoracle as po
-scene = {"container": {"box": {"min": [0, 0, 0], "max": [4, 4, 10]}},
-         "stones": [{"id": "c", "mesh": "cube.off", "pose": {"translation": [1, 1, 0]}}]}
-r = po.stability(scene, friction="1/2", base_dir=sys.argv[1])
-out = {"verdict": r.verdict.name, "forces": [[[str(c) for c in p] for p in f] for f in r.forces],
+scene = json.loads(sys.argv[1]) if sys.argv[1].startswith("{") else sys.argv[1]
+r = po.stability(scene, friction="1/2", base_dir=sys.argv[2])
+pts = [[[str(c) for c in p] for p in r.contacts[k].points] for k in range(len(r.contacts))]
+out = {"verdict": r.verdict.name, "forces": [[[str(c) for c in p] for p in f] for f in r.forces], "points": pts,
        "mass": str(r.stones[0].mass), "com": [str(c) for c in r.stones[0].com],
-       "exact": all(type(x) is F for x in r.inscribed.lambda_)}
+       "exact": all(type(x) is F for x in r.inscribed.lambda_) and type(r.mu_in_sq) is F}
 print(json.dumps(out))
 """
 
 
-def _stability_child(*args):
-    p = subprocess.run([sys.executable, "-c", _CHILD, *args],
-                       capture_output=True, text=True, env=os.environ)
-    if p.returncode < 0 or "free(): invalid pointer" in p.stderr:
+def _stability_child(scene, base_dir):
+    p = subprocess.run([sys.executable, "-c", _CHILD, scene, base_dir], capture_output=True, text=True, env=os.environ)
+    if p.returncode < 0:
         pytest.xfail("stability's LP aborts inside QSopt_ex at this HEAD (known failure, the CLI too): %r" % p.stderr[-200:])
     assert p.returncode == 0, p.stderr
     return json.loads(p.stdout)
 
 
+def _check_equilibrium(out, mass):
+    # static equilibrium of one free body under gravity (0, 0, -mass), independent of the LP:
+    # the contact forces sum to (0, 0, mass) and their torques about the centre of mass cancel
+    com = [F(c) for c in out["com"]]
+    forces = [[F(c) for c in f] for fs in out["forces"] for f in fs]
+    points = [[F(c) for c in p] for ps in out["points"] for p in ps]
+    assert len(forces) == len(points) > 0
+    assert [sum(f[i] for f in forces) for i in range(3)] == [0, 0, mass]
+    torque = [0, 0, 0]
+    for p, f in zip(points, forces):
+        r = [p[i] - com[i] for i in range(3)]
+        torque = [torque[0] + r[1] * f[2] - r[2] * f[1], torque[1] + r[2] * f[0] - r[0] * f[2],
+                  torque[2] + r[0] * f[1] - r[1] * f[0]]
+    assert torque == [0, 0, 0]
+
+
 def test_stability_block_on_floor_admissible():
-    out = _stability_child(SETTLE)
-    assert out["verdict"] == "admissible"
+    out = _stability_child(json.dumps(cube_scene(0)), SETTLE)
+    assert out["verdict"] == "admissible" and out["exact"]
     assert F(out["mass"]) == 1 and [F(c) for c in out["com"]] == [F(3, 2), F(3, 2), F(1, 2)]
-    # static equilibrium (independent of the LP): the contact forces sum to the weight (0, 0, 1)
-    total = [sum(F(p[i]) for f in out["forces"] for p in f) for i in range(3)]
-    assert total == [0, 0, 1]
-    assert out["exact"]
+    _check_equilibrium(out, 1)
+
+
+def test_stability_tetra_on_floor_balances():
+    path = os.path.join(SETTLE, "point.json")
+    out = _stability_child(path, SETTLE)
+    assert out["verdict"] == "admissible" and out["exact"]
+    volume = po.mesh_check(os.path.join(SETTLE, "tetra_apex.off")).volume  # density 1: mass = volume
+    assert F(out["mass"]) == volume
+    _check_equilibrium(out, volume)
 
 
 @pytest.mark.parametrize("name", ["stack2.json", "overhang_1_2.json", "point.json"])

@@ -10,6 +10,7 @@ import re
 import subprocess
 import sys
 import threading
+import time
 from fractions import Fraction as F
 
 import pytest
@@ -138,25 +139,49 @@ def test_settle_typed_errors():
         po.settle({"stones": [], "bogus": 1}, base_dir=SETTLE)
 
 
-def test_gil_released_during_settle():
-    ticks = [0]
+def _ticks_during(call):
+    # the spinning thread records when it runs; a kernel holding the GIL would leave one gap as long
+    # as the kernel (the Python prelude of the call switches threads every 5 ms, so a tick count
+    # alone cannot tell)
+    stamps = []
     stop = threading.Event()
 
     def spin():
         while not stop.is_set():
-            ticks[0] += 1
+            stamps.append(time.perf_counter())
 
     t = threading.Thread(target=spin)
     t.start()
     try:
-        before = ticks[0]
-        for _ in range(3):
-            po.settle(os.path.join(SETTLE, "arch.json"))
-        during = ticks[0] - before
+        time.sleep(0.05)
+        t0 = time.perf_counter()
+        call()
+        t1 = time.perf_counter()
     finally:
         stop.set()
         t.join()
-    assert during > 0
+    inside = [x for x in stamps if t0 <= x <= t1]
+    gaps = [b - a for a, b in zip([t0] + inside, inside + [t1])]
+    elapsed = t1 - t0
+    assert elapsed > 0.1, "kernel too fast to observe (%.3f s)" % elapsed
+    assert max(gaps) < elapsed / 2, "the other thread was blocked %.3f s of %.3f s: GIL held" % (max(gaps), elapsed)
+
+
+def test_gil_released_during_nest_and_settle():
+    # one long kernel call each (~0.3 s idle): another Python thread must run meanwhile
+    l_shape = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [0, 2]]
+    inst = {"name": "gil", "strip_height": 4,
+            "items": [{"id": 0, "demand": 30, "allowed_orientations": [0.0, 90.0],
+                       "shape": {"type": "simple_polygon", "data": l_shape}}]}
+    _ticks_during(lambda: po.nest(inst))
+    tower = {"container": {"box": {"min": [0, 0, 0], "max": [10, 10, 100]}},
+             "stones": [{"id": str(i), "mesh": "cube.off", "pose": {"translation": [F(i % 3, 2), 0, 2 * i + 1]}}
+                        for i in range(25)]}
+    holder = []
+    _ticks_during(lambda: holder.append(po.settle(tower, base_dir=SETTLE)))
+    # hand-derived: x ranges [0,1], [1/2,3/2], [1,2], ...: stone 1 lands on 0 (z 1); 2 and 3 both
+    # overlap stone 1 in x only (2 touches 0 at x = 1 only): both land on it at z = 2
+    assert [s.translation[2] for s in holder[0].stones][:4] == [0, 1, 2, 2]
 
 
 def test_stability_typed_errors():

@@ -130,7 +130,8 @@ def _record_repr(self):
 # readable reprs of the typed records (field names = the C++ fields)
 for _cls in (Enclosure, Checks, Metrics, StripMetrics, ClaimCheck, CertifyOptions, UndecidedRecord, InexactRotation,
              DemandViolation, StockViolation, OrientationViolation, OutsideViolation, HoleViolation, ZoneViolation,
-             MarginViolation, OverlapViolation, TouchingViolation, ClearanceViolation):
+             MarginViolation, OverlapViolation, TouchingViolation, ClearanceViolation, NestOptions, NestStats, PlacedPart,
+             UnplacedPart, OrderSummary, SettleStone, Contact, StabilityOptions, StoneBalance, PyramidLp):
     _cls.__repr__ = _record_repr
     _cls.fields = classmethod(lambda c: _fields_of(c))
 del _cls

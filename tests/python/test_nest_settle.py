@@ -56,6 +56,19 @@ def test_nest_options_echo_and_spacing():
     assert r.strip_length == F(23, 2)
 
 
+def test_sheet_nest_of_a_layout_object():
+    # a typed Layout in: sheet 4 x 2, three 2 x 1 parts, rule yx (min y, then x): (0,0), (2,0), (0,1);
+    # utilization 6/8
+    lay = po.Layout(items=[po.Item(0, [(0, 0), (2, 0), (2, 1), (0, 1)], demand=3)], placements=[],
+                    sheet=[(0, 0), (4, 0), (4, 2), (0, 2)])
+    r = po.nest(lay)
+    assert r.kind == po.LayoutKind.sheet and r.rule == po.NestRule.yx
+    assert [p.translation for p in r.placements] == [(0, 0), (2, 0), (0, 1)]
+    assert r.utilization == F(3, 4) and r.strip_length is None
+    assert json.loads(r.layout_document())["placements"]  # what `nest -o` writes
+    assert po.certify(json.loads(r.layout_document())).verdict == po.Verdict.feasible
+
+
 @pytest.mark.parametrize("name", sorted(os.listdir(NEST)))
 def test_nest_to_json_is_the_cli_stdout(name):
     path = os.path.join(NEST, name)

@@ -22,7 +22,6 @@ OrderedJson lp_json(const PyramidLp& lp) {
   o["feasible"] = lp.solved ? OrderedJson(lp.feasible) : OrderedJson(nullptr);
   o["verified"] = lp.verified;
   o["slack_optimum"] = rat(lp.objective);
-  o["seconds"] = lp.seconds;
   return o;
 }
 

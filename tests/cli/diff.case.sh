@@ -1,12 +1,12 @@
 # `diff nfp | ifp` (issue #8): exit codes 0 equal / 1 different / 3 bad input, exact documents.
 CD="$FIX/diff"
-TMPD=$(mktemp -d /tmp/packoracle_clidiff.XXXXXX)
+DIFF_TMPD=$(mktemp -d /tmp/packoracle_clidiff.XXXXXX)  # not TMPD: determinism.sh sources this file
 dcompact() { printf '%s' "$OUT" | tr -d ' \n'; }
 dcontains() { case "$(dcompact)" in *"$1"*) check "compact output has $1" 0;; *) check "compact output has $1" 1;; esac; }
 
 # the exact NFP (packoracle's own nfp document) against itself: equal, exit 0
-run nfp "$CD/u_slot.json" "$CD/unit_square.json" -o "$TMPD/n.json"
-expect_exit 0 diff nfp "$CD/u_slot.json" "$CD/unit_square.json" "$TMPD/n.json"
+run nfp "$CD/u_slot.json" "$CD/unit_square.json" -o "$DIFF_TMPD/n.json"
+expect_exit 0 diff nfp "$CD/u_slot.json" "$CD/unit_square.json" "$DIFF_TMPD/n.json"
 dcontains '"equal":true'
 dcontains '"lost":{"edges":[],"points":[]}'
 # the closure without its crack: false-blocked edge (1,1)-(1,3), lost, witness on it
@@ -37,8 +37,8 @@ dcontains '"lost":{"edges":[[["1","1"],["1","3"]]],"points":[]}'
 expect_exit 1 diff ifp "$CD/l_sheet.json" "$CD/triangle6.json" --hull
 dcontains '"false_free":{"region":{"faces":[{"outer":[["2","0"],["4","0"],["4","4"],["0","4"],["0","2"]],"holes":[]}],"edges":[],"points":[]},"area":"14"'
 dcontains '"outside_point":["'
-run ifp "$CD/l_sheet.json" "$CD/triangle6.json" -o "$TMPD/i.json"
-expect_exit 0 diff ifp "$CD/l_sheet.json" "$CD/triangle6.json" "$TMPD/i.json"
+run ifp "$CD/l_sheet.json" "$CD/triangle6.json" -o "$DIFF_TMPD/i.json"
+expect_exit 0 diff ifp "$CD/l_sheet.json" "$CD/triangle6.json" "$DIFF_TMPD/i.json"
 # usage and input errors
 expect_exit 3 diff nfp "$CD/u_slot.json" "$CD/unit_square.json"
 expect_output_contains '"code": "invalid_argument"'
@@ -48,7 +48,7 @@ expect_exit 3 diff nfp "$CD/u_slot.json" "$CD/unit_square.json" --against clippe
 expect_exit 3 diff nfp "$CD/big_square.json" "$CD/unit_square.json" --against clipper1 --grid 1e15
 expect_output_contains 'Clipper1'
 expect_exit 2 diff nfp "$CD/u_slot.json" "$CD/unit_square.json" --against clipper2
-rm -rf "$TMPD"
+rm -rf "$DIFF_TMPD"
 # diff layout: hand-derived steps (test_diff.cpp): p* = (1,0) at step 1, displacement (2,2); step 2
 # overlaps part 1 by 1/2 at distance² 1/4 from F; the exact rule reaches U = 3/100
 expect_exit 1 diff layout "$FIX/diff/layout_three_squares.json"

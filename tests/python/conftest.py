@@ -13,6 +13,9 @@ from hypothesis import HealthCheck, settings
 
 sys.path.insert(0, os.path.dirname(__file__))
 
+# test_dask.py starts a real 2-worker LocalCluster: CTest runs it once as its own test (python.dask).
+collect_ignore = ["test_dask.py"]
+
 _common = dict(deadline=None, database=None, print_blob=True,
                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large])
 settings.register_profile("fixed", derandomize=True, max_examples=int(os.environ.get("PACKORACLE_HYPOTHESIS_EXAMPLES", "60")), **_common)

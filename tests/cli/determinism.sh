@@ -14,7 +14,8 @@ if [ "${1:-}" = "--selftest" ]; then
   wrap=$(mktemp /tmp/packoracle_nondet_XXXXXX)
   printf '#!/bin/sh\n"%s" "$@"; rc=$?\n[ "$rc" -eq 0 ] && echo "nondeterministic $(date +%%s%%N) $$"\nexit $rc\n' "$real" > "$wrap"
   chmod +x "$wrap"
-  out=$(bash "$0" "$wrap" "$2" 2>&1); rc=$?
+  # one case file is enough to show the check fails (the full set runs in cli.determinism)
+  out=$(DETERMINISM_CASES=geometry2d bash "$0" "$wrap" "$2" 2>&1); rc=$?
   rm -f "$wrap"
   n=$(printf '%s\n' "$out" | sed -n 's/^determinism: \([0-9]*\) invocations, \([0-9]*\) differ.*/\2/p')
   echo "selftest: the check against a nondeterministic binary exited $rc with ${n:-?} differing invocations"
@@ -105,7 +106,7 @@ check() { :; }
 expect_exit() { shift; run "$@"; }
 expect_output_contains() { :; }
 expect_stderr_contains() { :; }
-for f in "$HERE"/*.case.sh; do
+for f in "$HERE"/${DETERMINISM_CASES:-*}.case.sh; do  # DETERMINISM_CASES: one case file (the selftest)
   [ -e "$f" ] || continue
   # shellcheck disable=SC1090
   source "$f" > /dev/null

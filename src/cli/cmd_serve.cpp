@@ -395,6 +395,10 @@ Outcome execute(const std::vector<std::string>& argv_in, const std::vector<std::
     args.push_back("--time-limit");
     args.push_back(time_limit_text(limit));
   }
+  if (cfg.memory_limit_mb > 0) {  // the CLI's own counted --memory-limit answers (undecided, exit 4)
+    args.push_back("--memory-limit");
+    args.push_back(std::to_string(cfg.memory_limit_mb) + "M");
+  }
   args.insert(args.end(), argv_in.begin(), argv_in.end());
   std::vector<char*> cargv;
   for (auto& a : args) cargv.push_back(a.data());
@@ -414,8 +418,8 @@ Outcome execute(const std::vector<std::string>& argv_in, const std::vector<std::
     dup2(out, 1);
     dup2(err, 2);
     if (!dir.empty() && chdir(dir.c_str()) != 0) _exit(127);
-    if (cfg.memory_limit_mb > 0) {
-      const rlim_t m = static_cast<rlim_t>(cfg.memory_limit_mb) << 20;
+    if (cfg.memory_limit_mb > 0) {  // backstop only: 2x the limit + 1 GiB of address space
+      const rlim_t m = (static_cast<rlim_t>(cfg.memory_limit_mb) * 2 + 1024) << 20;
       struct rlimit rl{m, m};
       setrlimit(RLIMIT_AS, &rl);
     }

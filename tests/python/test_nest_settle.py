@@ -6,7 +6,6 @@ weight), the CLI's own stdout (byte identity of to_json()), typed errors for bad
 """
 import json
 import os
-import re
 import subprocess
 import sys
 import threading
@@ -209,9 +208,7 @@ def test_stability_typed_errors():
         po.stability(cube_scene(0), friction="inf", base_dir=SETTLE)
 
 
-# The LP runs inside QSopt_ex, which aborts (free(): invalid pointer) at this HEAD in the CLI too
-# (docs/results.md, known failure; being fixed separately). A child interpreter runs each check so
-# an abort there is reported as xfail instead of killing pytest; once the LP works the asserts run.
+# A child interpreter runs each check, so a crash in the LP fails the test instead of killing pytest.
 _CHILD = r"""
 import json, sys
 from fractions import Fraction as F
@@ -228,8 +225,6 @@ print(json.dumps(out))
 
 def _stability_child(scene, base_dir):
     p = subprocess.run([sys.executable, "-c", _CHILD, scene, base_dir], capture_output=True, text=True, env=os.environ)
-    if p.returncode < 0:
-        pytest.xfail("stability's LP aborts inside QSopt_ex at this HEAD (known failure, the CLI too): %r" % p.stderr[-200:])
     assert p.returncode == 0, p.stderr
     return json.loads(p.stdout)
 
@@ -273,11 +268,6 @@ def test_stability_to_json_is_the_cli_stdout(name):
     path = os.path.join(SETTLE, name)
     code = ("import sys, packoracle as po; sys.stdout.write(po.stability(sys.argv[1], friction='1/2').to_json())")
     p = subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True, env=os.environ)
-    if p.returncode < 0:
-        pytest.xfail("stability's LP aborts inside QSopt_ex at this HEAD (known failure, the CLI too)")
     out = subprocess.run([CLI, "stability", path, "--friction", "1/2"], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
-    # the LP wall time ("seconds") is the one field that differs between two runs of the CLI itself
-    wall = re.compile(r'"seconds": [-+0-9.e]+')
-    assert wall.sub('"seconds": T', out.stdout) == wall.sub('"seconds": T', p.stdout)
-    assert out.stdout.count('"seconds"') == 2
+    assert out.stdout == p.stdout  # byte-identical: the document holds no wall times

@@ -10,7 +10,7 @@ expect_output_contains '"code": "resource_limit"'
 expect_output_contains '"message": "memory limit of 300 MiB reached"'
 [ "$(printf '%s\n' "$OUT" | grep -c '^}$')" -eq 1 ]; check "memory limit: exactly one document" $?
 echo "memory limit: 600-vertex star NFP at --memory-limit 300M answered in $(( (t1 - t0) / 1000000 )) ms"
-[ $(( (t1 - t0) / 1000000000 )) -lt 120 ]; check "memory limit: answered within 120 s" $?
+[ $(( (t1 - t0) / 1000000000 )) -lt $(( 120 * ${PACKORACLE_CLI_TIME_SCALE:-1} )) ]; check "memory limit: answered within 120 s (x PACKORACLE_CLI_TIME_SCALE)" $?
 rm -f /tmp/packoracle_m600a.$$.json /tmp/packoracle_m600b.$$.json
 expect_exit 0 --memory-limit none validate "$FIX/shapes/square_with_hole.json"
 expect_exit 0 --memory-limit 64M validate "$FIX/shapes/square_with_hole.json"

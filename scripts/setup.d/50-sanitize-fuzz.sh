@@ -7,7 +7,7 @@ cd "$(dirname "$0")/../.."
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DPACKORACLE_SANITIZE=ON -DPACKORACLE_FUZZ=ON "${launcher[@]}"
+  -DPACKORACLE_SANITIZE=ON -DPACKORACLE_FUZZ=ON -DPACKORACLE_PYTHON=OFF "${launcher[@]}"  # no sanitized Python module: CI time
 cmake --build build-san -j "${PACKORACLE_JOBS:-2}"
 data="${PACKORACLE_DATA:-../shared/data}"
 if [ -d "$data" ]; then

@@ -42,11 +42,17 @@ static void memory_limit_exit(const char* reason) {
 }
 
 // A limit stopped the run (LimitExceeded, or an allocation refused past --memory-limit).
-static int report_limit(const Error& e) {
+// The process ends here (_Exit): a run stopped mid-construction may leave blocks that unwinding could
+// not free, and at-exit work (LeakSanitizer in the sanitized build, static destructors) must not
+// turn the undecided answer into another exit code.
+[[noreturn]] static void report_limit(const Error& e) {
   limits::set_memory_limit(0);  // what unwinding did not free must not stop the report itself
   write_text_file("-", undecided_document(e.message()));
   std::cerr << "packoracle: undecided: " << escape_for_display(e.message()) << "\n";
-  return static_cast<int>(ExitCode::undecided);
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(static_cast<int>(ExitCode::undecided));
 }
 
 // --time-limit above this is no limit (31 years; also keeps the nanosecond deadline in range).
@@ -137,12 +143,12 @@ int packoracle::cli::run_command_line(int argc, char** argv) {
   try {
     return static_cast<int>(runner.action ? runner.action() : ExitCode::usage);
   } catch (const limits::LimitExceeded& e) {
-    return report_limit(e);
+    report_limit(e);
   } catch (const Error& e) {
     report(e);
     return static_cast<int>(exit_code_for(e.code()));
   } catch (const std::bad_alloc& e) {
-    return report_limit(limits::to_error(e));
+    report_limit(limits::to_error(e));
   } catch (const std::exception& e) {
     report(Error(ErrorCode::internal, e.what()));
     return static_cast<int>(ExitCode::internal);

@@ -118,6 +118,9 @@ void* counted_new(std::size_t n, std::size_t align, bool nothrow) {
       t.refused = r, t.refused_bytes = t.budget_bytes, t.refused_seconds = t.budget_seconds;
       g_hit.store(true, std::memory_order_relaxed);
       if (nothrow) return nullptr;
+      // The process limit ends the run here, with its document: unwinding a refusal through CGAL is
+      // not safe (an Arrangement_2 destructor crashed on SIGSEGV after one, nfp of 600-vertex stars).
+      if (r == process_memory && g_handler.load()) limit_exit("memory limit reached");
       throw AllocationRefused();
     }
     void* p = nullptr;

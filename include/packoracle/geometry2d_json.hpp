@@ -4,6 +4,7 @@
 // Number model: exact rationals as "p/q" strings; the double beside an exact value is display only.
 // Regions are written in canonical order (canonicalize, region.hpp) whatever order they come in.
 #pragma once
+#include <utility>
 #include <string>
 
 #include "packoracle/json_io.hpp"
@@ -14,6 +15,8 @@ namespace packoracle {
 // {"valid": true, "numbers", "shape": {"outer", "holes"}, "area", "area_double"}
 OrderedJson validate_document(const Polygon& shape, NumberModel numbers);
 // {"closure": REGION (faces only), "cracks": {"edges", "points"}}
+// The NFP's closure and its cracks as two canonical Regions: the order both the JSON and the SVG write.
+std::pair<Region, Region> canonical_nfp_regions(const Nfp& n);
 OrderedJson to_json(const Nfp& n);
 OrderedJson nfp_document(const Nfp& n);       // {"nfp": to_json(n)}
 OrderedJson ifp_document(const Region& ifp);  // {"ifp": REGION}

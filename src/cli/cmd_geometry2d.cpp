@@ -92,13 +92,7 @@ void add_nfp(CLI::App& app, Runner& runner) {
       const Nfp n = nfp(a, b);
       write_text_file(o->output, dump(nfp_document(n)));
       if (!o->svg.empty()) {
-        Region closure;  // canonical order, as written
-        closure.faces = n.closure;
-        canonicalize(closure);
-        Region cracks;
-        cracks.edges = n.crack_edges;
-        cracks.points = n.crack_points;
-        canonicalize(cracks);
+        const auto [closure, cracks] = canonical_nfp_regions(n);  // canonical order, as written
         svg::SvgDocument pic("NFP(A, B) = A ⊕ (−B): B+p overlaps A iff p ∈ int(closure) \\ cracks");
         pic.add_note("A = " + o->fixed + ", B = " + o->moving + ", numbers = " + to_string(model));
         pic.add_note(std::to_string(closure.faces.size()) + " closure face(s), " + std::to_string(cracks.edges.size()) +

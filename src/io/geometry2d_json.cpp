@@ -20,7 +20,7 @@ OrderedJson validate_document(const Polygon& shape, NumberModel numbers) {
   return doc;
 }
 
-OrderedJson to_json(const Nfp& n) {
+std::pair<Region, Region> canonical_nfp_regions(const Nfp& n) {
   Region closure;
   closure.faces = n.closure;
   canonicalize(closure);
@@ -28,6 +28,11 @@ OrderedJson to_json(const Nfp& n) {
   cracks.edges = n.crack_edges;
   cracks.points = n.crack_points;
   canonicalize(cracks);
+  return {std::move(closure), std::move(cracks)};
+}
+
+OrderedJson to_json(const Nfp& n) {
+  const auto [closure, cracks] = canonical_nfp_regions(n);
   OrderedJson c = to_json(cracks);
   OrderedJson cr = OrderedJson::object();
   cr["edges"] = c["edges"];

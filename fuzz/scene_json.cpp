@@ -8,6 +8,8 @@
 
 #include "fuzz/fuzz_common.hpp"
 #include "packoracle/certify3d.hpp"
+#include "packoracle/json_io.hpp"
+#include "packoracle/scene3d_json.hpp"
 
 using namespace packoracle;
 

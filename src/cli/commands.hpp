@@ -36,6 +36,15 @@ void add_merge_command(CLI::App& app, Runner& runner);        // merge (cmd_merg
 void add_diff_command(CLI::App& app, Runner& runner);         // diff nfp | ifp (cmd_diff.cpp, issue #8)
 void add_nest_command(CLI::App& app, Runner& runner);         // nest (cmd_nest.cpp, issue #8)
 void add_settle_commands(CLI::App& app, Runner& runner);      // settle, stability (cmd_settle.cpp)
+// pack3d heightmap | voxel (issue #11): each file registers its subcommand under the one "pack3d"
+// parent, which the first caller creates.
+inline CLI::App* pack3d_parent(CLI::App& app) {
+  const auto found = app.get_subcommands([](CLI::App* s) { return s->get_name() == "pack3d"; });
+  if (!found.empty()) return found.front();
+  CLI::App* p = app.add_subcommand("pack3d", "3D reference packers: exact heightmap (§2.1) and voxel DBL (§2.2-2.4)");
+  p->require_subcommand(1);
+  return p;
+}
 // Each is defined exactly once in its cmd_*.cpp and linked normally (no weak stubs, issue #14):
 // a missing file is a link error, never a binary without the subcommand.
 

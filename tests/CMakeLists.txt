@@ -24,7 +24,7 @@ function(packoracle_tests layer)
     PACKORACLE_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
     PACKORACLE_DATA_DEFAULT="${PACKORACLE_DATA_DEFAULT}"
     PACKORACLE_CLI="$<TARGET_FILE:packoracle>")
-  add_test(NAME ${layer}.unit COMMAND ${exe} "~[property]~[corpus]")
+  add_test(NAME ${layer}.unit COMMAND ${exe} "~[property]~[corpus]~[.]")  # ~[.]: else the hidden soak runs too
   add_test(NAME ${layer}.properties COMMAND ${exe} "[property]")
   set_tests_properties(${layer}.properties PROPERTIES ENVIRONMENT "${PACKORACLE_RC_PARAMS}")
   add_test(NAME ${layer}.corpus COMMAND ${exe} "[corpus]")

@@ -30,7 +30,7 @@ if(BUILD_TESTING AND NOT PACKORACLE_SANITIZE AND NOT PACKORACLE_FUZZ)
   set(run ${CMAKE_SOURCE_DIR}/fuzz/run_sanitized.sh)
   foreach(layer core nest2d certify2d geom3d)
     add_test(NAME sanitize.${layer}.unit COMMAND bash ${run} ${PACKORACLE_SAN_DIR} exe
-             tests/packoracle_tests_${layer} "~[property]~[corpus]")
+             tests/packoracle_tests_${layer} "~[property]~[corpus]~[.]")  # ~[.]: an exclusion-only filter would also select hidden tests (the soak)
     # fixed seed, 15 cases instead of 200: ASan+UBSan makes CGAL-heavy cases ~5-20x slower (nest2d took
     # 910 s for 50 cases on the loaded machine; docs/robustness.md)
     add_test(NAME sanitize.${layer}.properties COMMAND bash ${run} ${PACKORACLE_SAN_DIR} exe
@@ -39,9 +39,15 @@ if(BUILD_TESTING AND NOT PACKORACLE_SANITIZE AND NOT PACKORACLE_FUZZ)
                          ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=15 verbose_progress=0")
     set_tests_properties(sanitize.${layer}.unit sanitize.${layer}.properties PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
-  add_test(NAME sanitize.cli COMMAND bash ${run} ${PACKORACLE_SAN_DIR} cli
-           ${CMAKE_SOURCE_DIR}/tests/cli/run_cli_tests.sh ${CMAKE_SOURCE_DIR}/tests/fixtures)
-  set_tests_properties(sanitize.cli PROPERTIES SKIP_RETURN_CODE 77)
+  # one test per CLI case file (sanitize.cli.<case>), so CTest -j2 runs them side by side
+  file(GLOB cli_cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli/*.case.sh)
+  foreach(f ${cli_cases})
+    get_filename_component(c ${f} NAME)
+    string(REPLACE ".case.sh" "" c ${c})
+    add_test(NAME sanitize.cli.${c} COMMAND bash ${run} ${PACKORACLE_SAN_DIR} cli
+             ${CMAKE_SOURCE_DIR}/tests/cli/run_cli_tests.sh ${CMAKE_SOURCE_DIR}/tests/fixtures)
+    set_tests_properties(sanitize.cli.${c} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "PACKORACLE_CLI_CASES=${c}")
+  endforeach()
   foreach(t ${PACKORACLE_FUZZ_TARGETS})
     add_test(NAME fuzz.${t} COMMAND bash ${run} ${PACKORACLE_SAN_DIR} fuzz ${t}
              ${CMAKE_SOURCE_DIR}/fuzz ${PACKORACLE_FUZZ_SECONDS})

@@ -9,7 +9,6 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
-#include <thread>
 #include <unordered_map>
 
 #include "packoracle/certify2d.hpp"
@@ -21,6 +20,7 @@
 #include "src/cli/batch_list.hpp"
 #include "src/cli/commands.hpp"
 #include "src/cli/error_document.hpp"
+#include "src/core/worker_threads.hpp"
 
 namespace packoracle::cli {
 
@@ -176,10 +176,7 @@ void run_in_order(const std::vector<BatchEntry>& jobs, const CertOpts& o, const 
     }
   };
   const int nthreads = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<size_t>(1, jobs.size()))));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  run_worker_threads(nthreads, worker);
 }
 
 ExitCode exit_for_worst(int w) {

@@ -77,8 +77,23 @@ class AllocationRefused : public std::bad_alloc {
 // The typed error for a caught std::bad_alloc: names the limit that refused it, or "out of memory".
 LimitExceeded to_error(const std::bad_alloc& e);
 
+// Code that is not exception-safe runs inside a NoRefusalScope: every entry of the *_cgal.cpp files
+// (an AllocationRefused thrown mid-construction of a General_polygon_set_2 left an object whose
+// destructor crashed: certify --batch --input-memory-limit 2M, sparrow swim; docs/robustness.md).
+// Inside, an allocation past the input budget, the input deadline or the process limit is granted
+// and the overrun recorded (past 9/8 of the process limit the run ends with its document, as in GMP);
+// the next checkpoint() outside every such scope throws LimitExceeded for it. Nests.
+class NoRefusalScope {
+ public:
+  NoRefusalScope();
+  ~NoRefusalScope();
+  NoRefusalScope(const NoRefusalScope&) = delete;
+  NoRefusalScope& operator=(const NoRefusalScope&) = delete;
+};
+
 // Cheap cooperative check, called in the kernels' main loops: throws LimitExceeded when the thread's
-// input budget (time or bytes) or the process memory limit is exceeded. A few ns when nothing is.
+// input budget (time or bytes) or the process memory limit is exceeded, or when an overrun was
+// recorded inside a NoRefusalScope (and none is open now). A few ns when nothing is.
 void checkpoint();
 
 // ---- last resort -----------------------------------------------------------------------------

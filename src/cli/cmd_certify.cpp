@@ -127,7 +127,9 @@ EntryResult certify_entry(const BatchEntry& j, const CertOpts& o, const certify:
   };
   try {
     limits::BudgetScope scope(input_budget(o));  // per-input limits (issue #13)
-    for (auto& [L, r] : run_one(j.layout_abs, j.instance_abs, o, co)) {
+    auto certified = run_one(j.layout_abs, j.instance_abs, o, co);
+    limits::checkpoint();  // an overrun recorded inside CGAL (NoRefusalScope) makes the input undecided
+    for (auto& [L, r] : certified) {
       OrderedJson doc = OrderedJson::object();
       doc["file"] = j.layout;
       const OrderedJson rd = certify::to_json(r);

@@ -40,8 +40,10 @@ struct ThreadState {
   unsigned char refused;     // Reason of the last refused allocation (for to_error) ...
   std::uint64_t refused_bytes;  // ... and the budget in force then (the scope may be gone)
   double refused_seconds;
+  std::uint32_t no_refusal;  // depth of open NoRefusalScopes
+  unsigned char deferred;    // Reason of an overrun granted inside one, thrown by checkpoint()
 };
-thread_local ThreadState t_state = {0, 0, kNone, 0, 0, 0.0, 0, false, false, no_reason, 0, 0.0};
+thread_local ThreadState t_state = {0, 0, kNone, 0, 0, 0.0, 0, false, false, no_reason, 0, 0.0, 0, no_reason};
 
 std::atomic<std::int64_t> g_live{0}, g_peak{0};
 std::atomic<std::uint64_t> g_limit{0};
@@ -111,10 +113,23 @@ void on_terminate() {
 }
 
 // ---- allocation functions --------------------------------------------------------------------
+// An overrun inside a NoRefusalScope: recorded for the next checkpoint(); far past the process
+// limit the run ends here with its document (the bound GMP allocations have too).
+void defer(ThreadState& t, Reason r, std::int64_t extra) {
+  g_hit.store(true, std::memory_order_relaxed);
+  if (r == process_memory && g_handler.load()) limit_exit("memory limit reached");  // the CLI: end now
+  if (t.deferred == no_reason) t.deferred = r, t.refused_bytes = t.budget_bytes, t.refused_seconds = t.budget_seconds;
+  const std::uint64_t lim = g_limit.load(std::memory_order_relaxed);
+  if (lim != 0 && process_live(t) + extra > static_cast<std::int64_t>(lim + lim / 8))
+    limit_exit("memory limit reached inside code that cannot be interrupted");
+}
+
 void* counted_new(std::size_t n, std::size_t align, bool nothrow) {
   ThreadState& t = t_state;
   for (;;) {
-    if (const Reason r = over(t, static_cast<std::int64_t>(n)); r != no_reason) {
+    if (const Reason r = over(t, static_cast<std::int64_t>(n)); r != no_reason && t.no_refusal > 0) {
+      defer(t, r, static_cast<std::int64_t>(n));  // not exception-safe code: grant, record
+    } else if (r != no_reason) {
       t.refused = r, t.refused_bytes = t.budget_bytes, t.refused_seconds = t.budget_seconds;
       g_hit.store(true, std::memory_order_relaxed);
       if (nothrow) return nullptr;
@@ -271,6 +286,7 @@ BudgetScope::BudgetScope(const Budget& b) {
   }
   t.expired = false;
   t.tick = 0;
+  t.deferred = no_reason;
 }
 
 BudgetScope::~BudgetScope() {
@@ -278,6 +294,7 @@ BudgetScope::~BudgetScope() {
   t.budget_end = saved_end_, t.deadline_ns = saved_deadline_ns_;
   t.budget_bytes = static_cast<std::uint64_t>(saved_bytes_), t.budget_seconds = saved_seconds_;
   t.expired = false;
+  t.deferred = no_reason;
 }
 
 static LimitExceeded make_error(ThreadState& t, Reason r, std::uint64_t bytes, double seconds) {
@@ -298,10 +315,22 @@ LimitExceeded to_error(const std::bad_alloc&) {
   return make_error(t, r, t.refused_bytes, t.refused_seconds);
 }
 
+NoRefusalScope::NoRefusalScope() { ++t_state.no_refusal; }
+NoRefusalScope::~NoRefusalScope() { --t_state.no_refusal; }
+
 void checkpoint() {
   ThreadState& t = t_state;
   if (t.deadline_ns != 0 && !t.expired) t.tick = 0;  // read the clock now
   const Reason r = over(t, 0);
+  if (t.no_refusal > 0) {  // called back from inside a NoRefusalScope: record only
+    if (r != no_reason) defer(t, r, 0);
+    return;
+  }
+  if (t.deferred != no_reason) {
+    const Reason d = static_cast<Reason>(t.deferred);
+    t.deferred = no_reason;
+    throw make_error(t, d, t.refused_bytes, t.refused_seconds);
+  }
   if (r == no_reason) return;
   g_hit.store(true, std::memory_order_relaxed);
   throw make_error(t, r, t.budget_bytes, t.budget_seconds);

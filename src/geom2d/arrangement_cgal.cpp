@@ -11,6 +11,7 @@
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
 #include "src/geom2d/cgal_convert.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
 
@@ -73,6 +74,7 @@ void append_boundary_segments(const Polygon& p, std::vector<Segment2>& out) {
 
 Region classify_arrangement(const std::vector<Segment2>& segments, const std::function<bool(const Point2&)>& member,
                             ArrangementStats* stats) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   Arrangement arr;
   std::vector<Traits::X_monotone_curve_2> curves;
   std::vector<cgal::Point> isolated;

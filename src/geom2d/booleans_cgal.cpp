@@ -7,6 +7,7 @@
 
 #include "packoracle/booleans.hpp"
 #include "src/geom2d/cgal_convert.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
 
@@ -56,26 +57,35 @@ Rational set_area(const PolygonSet& set) {
 }  // namespace
 
 std::vector<Polygon> intersection(const Polygon& a, const Polygon& b) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   PolygonSet s(cgal::to_cgal(a));
   s.intersection(cgal::to_cgal(b));
   return to_polygons(s);
 }
 
-std::vector<Polygon> union_of(const std::vector<Polygon>& parts) { return to_polygons(to_set(parts)); }
+std::vector<Polygon> union_of(const std::vector<Polygon>& parts) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
+  return to_polygons(to_set(parts));
+}
 
 std::vector<Polygon> difference(const std::vector<Polygon>& a, const std::vector<Polygon>& b) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   PolygonSet s = to_set(a);
   if (!b.empty()) s.difference(to_set(b));
   return to_polygons(s);
 }
 
 Rational intersection_area(const Polygon& a, const Polygon& b) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   PolygonSet s(cgal::to_cgal(a));
   s.intersection(cgal::to_cgal(b));
   return set_area(s);
 }
 
-Rational union_area(const std::vector<Polygon>& parts) { return set_area(to_set(parts)); }
+Rational union_area(const std::vector<Polygon>& parts) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
+  return set_area(to_set(parts));
+}
 
 Rational total_area(const std::vector<Polygon>& parts) {
   Rational a = 0;

@@ -11,6 +11,7 @@
 #include "packoracle/proxy_check.hpp"
 #include "src/geom3d/cgal_convert3.hpp"
 #include "src/pack3d/solid_ops.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
 namespace {
@@ -40,6 +41,7 @@ Mesh from_sm(const SM& sm) {
 enum class Op { unite, subtract, intersect };
 
 Mesh boolean(const Mesh& a, const Mesh& b, Op op) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   if (a.faces.empty()) return op == Op::unite ? b : Mesh{};
   if (b.faces.empty()) return op == Op::intersect ? Mesh{} : a;
   SM x = to_sm(a), y = to_sm(b), out;
@@ -63,6 +65,7 @@ Mesh mesh_difference(const Mesh& a, const Mesh& b) { return boolean(a, b, Op::su
 Mesh mesh_intersection(const Mesh& a, const Mesh& b) { return boolean(a, b, Op::intersect); }
 
 Mesh convex_hull(const Mesh& m) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   std::vector<K::Point_3> pts;
   std::vector<char> used(m.vertices.size(), 0);
   for (const auto& f : m.faces)

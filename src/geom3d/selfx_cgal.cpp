@@ -13,6 +13,7 @@
 
 #include "packoracle/mesh_check.hpp"
 #include "src/geom3d/cgal_convert3.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
 
@@ -25,6 +26,7 @@ bool repeated(const std::array<std::uint32_t, 3>& f) { return f[0] == f[1] || f[
 }  // namespace
 
 std::vector<std::pair<long, long>> self_intersecting_pairs(const Mesh& m) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   const std::size_t nv = m.vertices.size();
   std::vector<P3> pts;
   pts.reserve(nv);

@@ -12,6 +12,7 @@
 #include "packoracle/predicates.hpp"
 #include "src/geom2d/cgal_convert.hpp"
 #include "src/nest2d/nest_internal.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle::detail {
 
@@ -60,6 +61,7 @@ void drop_collinear(Polygon& p) {
 }
 
 std::vector<Polygon> minkowski_closure(const std::vector<Polygon>& fixed, const Polygon& m) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   const PolygonWithHoles cm = cgal::to_cgal(m);  // validated: outer CCW, holes CW, as CGAL wants
   std::vector<PolygonWithHoles> sums;
   sums.reserve(fixed.size());

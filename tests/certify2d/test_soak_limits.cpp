@@ -14,6 +14,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "packoracle/booleans.hpp"
 #include "packoracle/certify2d.hpp"
 #include "packoracle/certify_json.hpp"
 #include "packoracle/input_limits.hpp"
@@ -146,4 +147,34 @@ TEST_CASE("input limits: items per layout", "[certify][limits]") {
   CHECK_NOTHROW(certify::read_layouts(rq));
   L::set_input_limits(L::InputLimits{});
   CHECK(code == ErrorCode::input_too_large);
+}
+
+// Regression (docs/robustness.md): an input budget refused an allocation inside CGAL's polygon-set
+// union and the unwinding crashed in ~General_polygon_set_2 (SIGSEGV: certify --batch
+// --input-memory-limit 2M on sparrow's swim solutions). Inside CGAL the overrun is now granted and
+// recorded; the checkpoint after the call makes the input undecided. Oracle: n disjoint unit squares
+// have union area n exactly; a crash fails the test process.
+TEST_CASE("per-input budget: an overrun inside CGAL's union is undecided at the next checkpoint, never a crash", "[certify][limits]") {
+  std::vector<Polygon> squares;
+  const long n = 600;
+  for (long i = 0; i < n; ++i) {
+    const Rational x = 2 * i + Rational(1, 3), y = Rational(i % 7, 5);
+    squares.push_back(Polygon{{{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}}, {}});
+  }
+  int limited = 0, finished = 0;
+  for (std::uint64_t budget = 16 << 10; budget <= (8u << 20); budget *= 2) {
+    L::BudgetScope scope(L::Budget{0, budget});
+    try {
+      const Rational a = union_area(squares);
+      L::checkpoint();
+      CHECK(a == n);
+      ++finished;
+    } catch (const L::LimitExceeded& e) {
+      CHECK(e.message() == "input memory limit of " + L::format_bytes(budget) + " reached");
+      ++limited;
+    }
+  }
+  CHECK(limited > 0);   // the small budgets are exceeded (inside CGAL: nothing else allocates here)
+  CHECK(finished > 0);  // 8 MiB is enough
+  CHECK(union_area(squares) == n);
 }

@@ -24,6 +24,9 @@
 #include <map>
 
 #include "packoracle/certify3d.hpp"
+#include "packoracle/certify3d_json.hpp"
+#include "packoracle/json_io.hpp"
+#include "packoracle/scene3d_json.hpp"
 #include "packoracle/mesh_check.hpp"
 
 using namespace packoracle;
@@ -123,6 +126,15 @@ void run(const std::string& name, const std::vector<std::string>& files, int col
   auto c1 = Clock::now();
   for (const PairResult& p : r1.pairs) (void)classify_pair(scene.stones[p.a].placed, scene.stones[p.b].placed);
   auto c2 = Clock::now();
+  // Issue #12: the relations alone (proven float filter, exact fallback), then the exact volumes of
+  // the overlapping pairs only.
+  std::size_t rel_disagree = 0;
+  for (const PairResult& p : r1.pairs)
+    rel_disagree += pair_relation(scene.stones[p.a].placed, scene.stones[p.b].placed) != p.relation;
+  auto c3 = Clock::now();
+  for (const PairResult& p : r1.pairs)
+    if (p.relation == PairRelation::overlap) (void)classify_pair(scene.stones[p.a].placed, scene.stones[p.b].placed);
+  auto c4 = Clock::now();
   // Peer: floating-point do_intersect (with bounded-side test) on the same bbox-meeting pairs.
   auto p0 = Clock::now();
   std::vector<ESM> em;
@@ -139,10 +151,11 @@ void run(const std::string& name, const std::vector<std::string>& files, int col
   std::cout << std::fixed << std::setprecision(3);
   std::cout << "| " << name << " | " << scene.stones.size() << " | " << r1.pairs.size() << " | " << overlap << "/"
             << touching << "/" << separate << " | " << drops << " | " << secs(t0, t1) << " | " << secs(t1, t2) << " (mesh-check "
-            << secs(c0, c1) << ", pairs " << secs(c1, c2) << ")"
+            << secs(c0, c1) << ", pairs " << secs(c1, c2) << ", relations " << secs(c2, c3) << ", overlap volumes " << secs(c3, c4) << ")"
             << " | " << secs(t2, t3) << " (" << jobs << ") | " << (identical ? "yes" : "NO") << " | " << secs(p0, p1)
             << " | " << peer_hits << " | " << disagree << " | " << drop_ok << "/" << drop_checked << " | " << (r1.feasible ? "feasible" : "infeasible") << " | "
-            << to_double(*r1.metrics.rho_honest) << " / " << to_double(*r1.metrics.rho_bbox) << " |\n";
+            << to_double(*r1.metrics.rho_honest) << " / " << to_double(*r1.metrics.rho_bbox) << " | "
+            << (secs(p0, p1) > 0 ? secs(c2, c3) / secs(p0, p1) : 0.0) << " | " << rel_disagree << " |\n";
 }
 
 std::vector<std::string> objs(const fs::path& dir, std::size_t max) {
@@ -170,8 +183,8 @@ int main(int argc, char** argv) {
     }
   }
   std::cout << "| scene | stones | bbox pairs | overlap/touch/separate | drop events | read s | certify3d s (1 job) "
-               "| certify3d s (jobs) | identical | Epick do_intersect s | Epick hits | disagree | drop cross-check | verdict | rho_honest / rho_bbox |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "| certify3d s (jobs) | identical | Epick do_intersect s | Epick hits | disagree | drop cross-check | verdict | rho_honest / rho_bbox | relations / Epick | relation disagree |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto eth = objs(fs::path(data) / "eth1100_subset", 16);
   const auto epfl = objs(fs::path(data) / "stones3d/epfl_stonepacking3d_ex19", 60);
   run("eth16 grid", eth, 4, parse_exact("0.8"), parse_exact("0.1"), 2, false, jobs);

@@ -82,6 +82,9 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options = 
 // Building blocks, exposed for tests (exact):
 // Relation of two closed valid solids, exact intersection volume and witness.
 PairResult classify_pair(const Mesh& a, const Mesh& b);
+// The relation alone (issue #12): a proven floating-point filter first (docs/filtered_kernel.md §9),
+// classify_pair only when it cannot tell; no intersection volume is computed for filtered pairs.
+PairRelation pair_relation(const Mesh& a, const Mesh& b);
 // First-contact time of `moving` translated by (0,0,−t), t ≥ 0, against the solid `obstacle`
 // (obstacle_is_complement: the obstacle is the outside of a closed container mesh).
 // nullopt = never. Precondition: interiors do not overlap at t = 0.

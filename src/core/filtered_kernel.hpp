@@ -172,4 +172,43 @@ inline int on_segment(const FPoint& p, const FPoint& s0, const FPoint& s1) {
   return o == 1 || o == -1 ? 0 : kUnknown;
 }
 
+// ---- image arithmetic and 3D signs (issue #12; derivation: docs/filtered_kernel.md §8) ---------
+// Images of A + B, A − B, A·B from images of A and B (running error bound). Any NaN or overflow
+// makes the bound NaN or +inf, so sign() answers kUnknown.
+inline FNum add(const FNum& a, const FNum& b) {
+  const double s = a.x + b.x;
+  return {s, (a.e + b.e + detail::kU * std::fabs(s)) * detail::kGrow + detail::kEta};
+}
+inline FNum sub(const FNum& a, const FNum& b) {
+  const double s = a.x - b.x;
+  return {s, (a.e + b.e + detail::kU * std::fabs(s)) * detail::kGrow + detail::kEta};
+}
+inline FNum mul(const FNum& a, const FNum& b) {
+  const double p = a.x * b.x;
+  return {p, (std::fabs(a.x) * b.e + std::fabs(b.x) * a.e + a.e * b.e + detail::kU * std::fabs(p)) * detail::kGrow +
+                 detail::kEta};
+}
+// Sign of the exact value behind an image: ±1, or kUnknown (a zero is never certified: e ≥ kEta).
+inline int sign(const FNum& v) {
+  if (v.x > v.e) return 1;  // false when x or e is NaN or e = +inf
+  if (v.x < -v.e) return -1;
+  return kUnknown;
+}
+// Outward-rounded ends of an image: lower(v) ≤ V ≤ upper(v) (±inf for NaN).
+inline double lower(const FNum& v) { return detail::lo(v.x, v.e); }
+inline double upper(const FNum& v) { return detail::hi(v.x, v.e); }
+
+struct FVec3 {
+  FNum x, y, z;  // images of the three exact coordinates
+};
+inline FVec3 sub(const FVec3& a, const FVec3& b) { return {sub(a.x, b.x), sub(a.y, b.y), sub(a.z, b.z)}; }
+inline FVec3 cross(const FVec3& a, const FVec3& b) {
+  return {sub(mul(a.y, b.z), mul(a.z, b.y)), sub(mul(a.z, b.x), mul(a.x, b.z)), sub(mul(a.x, b.y), mul(a.y, b.x))};
+}
+inline FNum dot(const FVec3& a, const FVec3& b) { return add(add(mul(a.x, b.x), mul(a.y, b.y)), mul(a.z, b.z)); }
+// sign of det[b − a, c − a, d − a] = ((b − a) × (c − a))·(d − a) ∈ {−1, 1}, or kUnknown.
+inline int orient3(const FVec3& a, const FVec3& b, const FVec3& c, const FVec3& d) {
+  return sign(dot(cross(sub(b, a), sub(c, a)), sub(d, a)));
+}
+
 }  // namespace packoracle::fk

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "src/pack3d/drop3d.hpp"
+#include "src/pack3d/pair_filter.hpp"
 #include "src/pack3d/solid_ops.hpp"
 #include "packoracle/resource_limits.hpp"
 
@@ -99,6 +100,15 @@ PairResult classify_pair(const Mesh& a, const Mesh& b) {
   return r;
 }
 
+PairRelation pair_relation(const Mesh& a, const Mesh& b) {
+  switch (detail3d::filter_pair(a, detail3d::filter_mesh(a), b, detail3d::filter_mesh(b))) {
+    case detail3d::FilterVerdict::separate: return PairRelation::separate;
+    case detail3d::FilterVerdict::overlap: return PairRelation::overlap;
+    case detail3d::FilterVerdict::unknown: break;
+  }
+  return classify_pair(a, b).relation;
+}
+
 std::optional<DropHit> drop_against(const Mesh& moving, const Mesh& obstacle, bool obstacle_is_complement,
                                     const std::optional<Rational>& stop_at) {
   const detail3d::MeshView a(moving), b(obstacle);
@@ -153,12 +163,25 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
     for (std::size_t j = i + 1; j < n; ++j)
       if (boxes_meet(rep.stones[i].bbox, rep.stones[j].bbox)) cand.emplace_back(i, j);
   rep.pairs.resize(cand.size());
+  // Issue #12: the float filter proves most "separate" pairs (volume 0, no witness, as the exact
+  // path gives); every other pair is classified exactly.
+  std::vector<detail3d::FilterMesh> fmesh(n);
+  parallel_for(n, jobs, [&](std::size_t i) {
+    if (rep.stones[i].mesh_valid) fmesh[i] = detail3d::filter_mesh(scene.stones[i].placed);
+  });
   parallel_for(cand.size(), jobs, [&](std::size_t k) {
     limits::checkpoint();  // issue #13: per-input budget
     const auto [i, j] = cand[k];
     PairResult r;
-    if (rep.stones[i].mesh_valid && rep.stones[j].mesh_valid) r = classify_pair(scene.stones[i].placed, scene.stones[j].placed);
-    else r.relation = PairRelation::unchecked;
+    if (rep.stones[i].mesh_valid && rep.stones[j].mesh_valid) {
+      const Mesh &a = scene.stones[i].placed, &b = scene.stones[j].placed;
+      if (detail3d::filter_pair(a, fmesh[i], b, fmesh[j]) == detail3d::FilterVerdict::separate)
+        r.relation = PairRelation::separate, r.intersection_volume = 0;
+      else
+        r = classify_pair(a, b);
+    } else {
+      r.relation = PairRelation::unchecked;
+    }
     r.a = i, r.b = j;
     rep.pairs[k] = std::move(r);
   });

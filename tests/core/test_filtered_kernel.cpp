@@ -229,3 +229,69 @@ TEST_CASE("filtered kernel: grown boxes contain the exact box ± the exact amoun
   const fk::FBox same = fk::box(Point2{Rational(1, 3), Rational(2)});
   CHECK(fk::grow(same, 0).x0 == same.x0);  // exact items: no growth
 }
+
+// ---- issue #12: image arithmetic and orient3 (docs/filtered_kernel.md §8) ------------------------
+namespace {
+struct P3 {
+  Rational x, y, z;
+};
+int exact_orient3(const P3& a, const P3& b, const P3& c, const P3& d) {
+  const Rational ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z, vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z,
+                 wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
+  return sgn(ux * (vy * wz - vz * wy) - uy * (vx * wz - vz * wx) + uz * (vx * wy - vy * wx));
+}
+fk::FVec3 img(const P3& p) { return {fk::approx(p.x), fk::approx(p.y), fk::approx(p.z)}; }
+// d nearly in the plane of a, b, c (in doubles), nudged by a few ulps, in one frame.
+struct Quad {
+  P3 a, b, c, d;
+};
+rc::Gen<Quad> gen_near_coplanar() {
+  return rc::gen::exec([] {
+    const int f = *rc::gen::inRange(0, 7);
+    double v[9];
+    for (double& x : v) x = *gen_double();
+    const double s = *rc::gen::inRange(-8, 9) / 4.0, t = *rc::gen::inRange(-8, 9) / 4.0;
+    double d[3];
+    for (int k = 0; k < 3; ++k) d[k] = nudge(v[k] + s * (v[3 + k] - v[k]) + t * (v[6 + k] - v[k]), *rc::gen::inRange(-3, 4));
+    auto p = [&](const double* q) { return P3{frame(f, q[0]), frame(f, q[1]), frame(f, q[2])}; };
+    return Quad{p(v), p(v + 3), p(v + 6), p(d)};
+  });
+}
+bool within(const fk::FNum& f, const Rational& v) {  // |v − x| ≤ e, exactly
+  return std::isfinite(f.x) && std::isfinite(f.e) && abs(v - Rational(f.x)) <= Rational(f.e);
+}
+}  // namespace
+
+TEST_CASE("property: filtered orient3 == exact sign when it answers", "[property][filtered_kernel]") {
+  rc::prop("orient3 near-coplanar", [] {
+    const Quad q = *gen_near_coplanar();
+    const int s = fk::orient3(img(q.a), img(q.b), img(q.c), img(q.d));
+    RC_ASSERT(s == fk::kUnknown || s == exact_orient3(q.a, q.b, q.c, q.d));
+  });
+  rc::prop("add / sub / mul images carry their bound (saturated inputs)", [] {
+    const Rational a = *gen_saturating(), b = *gen_saturating();
+    const fk::FNum fa = fk::approx(a), fb = fk::approx(b);
+    RC_ASSERT(within(fk::add(fa, fb), a + b));
+    RC_ASSERT(within(fk::sub(fa, fb), a - b));
+    RC_ASSERT(within(fk::mul(fa, fb), a * b));
+    RC_ASSERT(within(fk::mul(fk::sub(fa, fb), fk::add(fa, fb)), (a - b) * (a + b)));
+  });
+}
+
+TEST_CASE("filtered orient3 answers on easy inputs; never on coplanar ones", "[filtered_kernel]") {
+  std::uint64_t seed = 12;
+  auto next = [&] { return seed = seed * 6364136223846793005ULL + 1442695040888963407ULL, (seed >> 33) % 2001; };
+  int answered = 0, n = 2000;
+  for (int i = 0; i < n; ++i) {
+    P3 p[4];
+    for (P3& q : p) q = {Rational(long(next()) - 1000, 1000), Rational(long(next()) - 1000, 1000) + 1000000, Rational(long(next()) - 1000, 1000)};
+    const int s = fk::orient3(img(p[0]), img(p[1]), img(p[2]), img(p[3]));
+    if (s == fk::kUnknown) continue;
+    ++answered;
+    REQUIRE(s == exact_orient3(p[0], p[1], p[2], p[3]));
+  }
+  CHECK(answered >= n * 95 / 100);
+  const P3 a{Rational(1, 10), 0, 0}, b{0, Rational(1, 10), 0}, c{0, 0, Rational(1, 10)}, d{Rational(1, 30), Rational(1, 30), Rational(1, 30)};
+  REQUIRE(exact_orient3(a, b, c, d) == 0);
+  CHECK(fk::orient3(img(a), img(b), img(c), img(d)) == fk::kUnknown);
+}

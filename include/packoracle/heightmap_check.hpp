@@ -37,6 +37,23 @@ struct HeightmapReport {
   bool conservative = true;        // non_conservative == 0: the verdict
 };
 
+// The profile primitives (one copy; heightmap-check and pack3d heightmap, issue #11 §2.1). Grid: the
+// closed cells [i h,(i+1) h] × [j h,(j+1) h] over the xy bbox of the used vertices (pitch h > 0, else
+// invalid_argument; a mesh without faces is mesh_open).
+struct ColumnGrid {
+  long i_min = 0, i_max = 0, j_min = 0, j_max = 0;  // inclusive
+};
+struct ColumnCell {
+  long i = 0, j = 0;
+  Rational bottom, top;  // min / max z over the cell
+};
+ColumnGrid column_grid(const Mesh& mesh, const Rational& pitch);
+// EXACT: every closed cell the surface meets, with the true min / max z of the solid over it; by (j, i).
+std::vector<ColumnCell> exact_column_profile(const Mesh& mesh, const Rational& pitch);
+// SAMPLED (what a fast packer computes): every closed cell containing a sample (used vertices, triangle
+// centroids, cell centres inside a non-vertical triangle's xy projection), min / max sample z; by (j, i).
+std::vector<ColumnCell> sampled_column_profile(const Mesh& mesh, const Rational& pitch);
+
 // `mesh` should be a valid solid (the CLI checks it first). pitch > 0.
 // Writers (JSON, SVG): packoracle/heightmap_json.hpp.
 HeightmapReport heightmap_check(const Mesh& mesh, const Rational& pitch);

@@ -45,6 +45,7 @@ inline CLI::App* pack3d_parent(CLI::App& app) {
   p->require_subcommand(1);
   return p;
 }
+void add_pack3d_heightmap_command(CLI::App& app, Runner& runner);  // pack3d heightmap (cmd_pack3d_heightmap.cpp)
 // Each is defined exactly once in its cmd_*.cpp and linked normally (no weak stubs, issue #14):
 // a missing file is a link error, never a binary without the subcommand.
 

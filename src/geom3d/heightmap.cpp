@@ -48,12 +48,6 @@ Poly clip(const Poly& in, int axis, const Rational& c, int s) {
   return out;
 }
 
-struct Acc {
-  bool solid = false;
-  Rational bottom, top;
-  bool sampled = false;
-  Rational sb, st;
-};
 
 Rational orient2(const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by, const Rational& cx,
                  const Rational& cy) {
@@ -62,11 +56,9 @@ Rational orient2(const Rational& ax, const Rational& ay, const Rational& bx, con
 
 }  // namespace
 
-HeightmapReport heightmap_check(const Mesh& mesh, const Rational& h) {
+ColumnGrid column_grid(const Mesh& mesh, const Rational& h) {
   if (sgn(h) <= 0) throw Error(ErrorCode::invalid_argument, "--pitch must be > 0");
   if (mesh.faces.empty()) throw Error(ErrorCode::mesh_open, "the mesh has no faces");
-  HeightmapReport r;
-  r.pitch = h;
   // grid over the xy bbox of the used vertices
   Rational xmin, xmax, ymin, ymax;
   bool first = true;
@@ -79,53 +71,65 @@ HeightmapReport heightmap_check(const Mesh& mesh, const Rational& h) {
       }
       xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
     }
-  r.i_min = floor_q(xmin / h), r.i_max = std::max(r.i_min, ceil_q(xmax / h) - 1);
-  r.j_min = floor_q(ymin / h), r.j_max = std::max(r.j_min, ceil_q(ymax / h) - 1);
-  std::map<std::pair<long, long>, Acc> cells;  // key (j, i)
+  ColumnGrid g;
+  g.i_min = floor_q(xmin / h), g.i_max = std::max(g.i_min, ceil_q(xmax / h) - 1);
+  g.j_min = floor_q(ymin / h), g.j_max = std::max(g.j_min, ceil_q(ymax / h) - 1);
+  return g;
+}
 
-  // closed-cell index range of [lo, hi] along one axis, clamped to the grid
-  auto range = [&](const Rational& lo, const Rational& hi, long gmin, long gmax) {
-    return std::make_pair(std::max(gmin, ceil_q(lo / h) - 1), std::min(gmax, floor_q(hi / h)));
-  };
-  // exact profile
+namespace {
+
+// closed-cell index range of [lo, hi] along one axis, clamped to the grid
+std::pair<long, long> cell_range(const Rational& lo, const Rational& hi, const Rational& h, long gmin, long gmax) {
+  return std::make_pair(std::max(gmin, ceil_q(lo / h) - 1), std::min(gmax, floor_q(hi / h)));
+}
+
+using CellMap = std::map<std::pair<long, long>, std::pair<Rational, Rational>>;  // (j, i) -> (min z, max z)
+
+void widen(CellMap& cells, long i, long j, const Rational& z) {
+  auto [it, fresh] = cells.try_emplace({j, i}, z, z);
+  if (fresh) return;
+  if (z < it->second.first) it->second.first = z;
+  if (z > it->second.second) it->second.second = z;
+}
+
+std::vector<ColumnCell> to_cells(const CellMap& cells) {
+  std::vector<ColumnCell> out;
+  out.reserve(cells.size());
+  for (const auto& [key, bt] : cells) out.push_back({key.second, key.first, bt.first, bt.second});
+  return out;
+}
+
+}  // namespace
+
+std::vector<ColumnCell> exact_column_profile(const Mesh& mesh, const Rational& h) {
+  const ColumnGrid g = column_grid(mesh, h);
+  CellMap cells;
   for (const auto& f : mesh.faces) {
     const Point3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]], &c = mesh.vertices[f[2]];
-    const auto [i0, i1] = range(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), r.i_min, r.i_max);
-    const auto [j0, j1] = range(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}), r.j_min, r.j_max);
+    const auto [i0, i1] = cell_range(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), h, g.i_min, g.i_max);
+    const auto [j0, j1] = cell_range(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}), h, g.j_min, g.j_max);
     for (long i = i0; i <= i1; ++i) {
       const Poly px = clip(clip({a, b, c}, 0, i * h, 1), 0, (i + 1) * h, -1);
       if (px.empty()) continue;
       for (long j = j0; j <= j1; ++j) {
         const Poly p = clip(clip(px, 1, j * h, 1), 1, (j + 1) * h, -1);
-        if (p.empty()) continue;
-        Acc& acc = cells[{j, i}];
-        for (const Point3& q : p) {
-          if (!acc.solid) {
-            acc.solid = true;
-            acc.bottom = acc.top = q.z;
-          }
-          if (q.z < acc.bottom) acc.bottom = q.z;
-          if (q.z > acc.top) acc.top = q.z;
-        }
+        for (const Point3& q : p) widen(cells, i, j, q.z);
       }
     }
   }
-  // sampled profile: a sample (x, y, z) counts for every closed cell containing (x, y)
+  return to_cells(cells);
+}
+
+std::vector<ColumnCell> sampled_column_profile(const Mesh& mesh, const Rational& h) {
+  const ColumnGrid g = column_grid(mesh, h);
+  CellMap cells;
+  // a sample (x, y, z) counts for every closed cell containing (x, y)
   auto sample = [&](const Rational& x, const Rational& y, const Rational& z) {
-    const auto [i0, i1] = range(x, x, r.i_min, r.i_max);
-    const auto [j0, j1] = range(y, y, r.j_min, r.j_max);
+    const auto [i0, i1] = cell_range(x, x, h, g.i_min, g.i_max);
+    const auto [j0, j1] = cell_range(y, y, h, g.j_min, g.j_max);
     for (long i = i0; i <= i1; ++i)
-      for (long j = j0; j <= j1; ++j) {
-        auto it = cells.find({j, i});
-        if (it == cells.end()) continue;  // cannot happen: a sample lies on the surface
-        Acc& acc = it->second;
-        if (!acc.sampled) {
-          acc.sampled = true;
-          acc.sb = acc.st = z;
-        }
-        if (z < acc.sb) acc.sb = z;
-        if (z > acc.st) acc.st = z;
-      }
+      for (long j = j0; j <= j1; ++j) widen(cells, i, j, z);
   };
   std::vector<char> used(mesh.vertices.size(), 0);
   for (const auto& f : mesh.faces)
@@ -140,8 +144,8 @@ HeightmapReport heightmap_check(const Mesh& mesh, const Rational& h) {
     if (sgn(area2) == 0) continue;  // vertical triangle: no cell centre has a unique z on it
     const long i0 = ceil_q((std::min({a.x, b.x, c.x}) - half) / h), i1 = floor_q((std::max({a.x, b.x, c.x}) - half) / h);
     const long j0 = ceil_q((std::min({a.y, b.y, c.y}) - half) / h), j1 = floor_q((std::max({a.y, b.y, c.y}) - half) / h);
-    for (long i = std::max(i0, r.i_min); i <= std::min(i1, r.i_max); ++i)
-      for (long j = std::max(j0, r.j_min); j <= std::min(j1, r.j_max); ++j) {
+    for (long i = std::max(i0, g.i_min); i <= std::min(i1, g.i_max); ++i)
+      for (long j = std::max(j0, g.j_min); j <= std::min(j1, g.j_max); ++j) {
         const Rational x = i * h + half, y = j * h + half;
         const Rational la = orient2(x, y, b.x, b.y, c.x, c.y) / area2;
         const Rational lb = orient2(a.x, a.y, x, y, c.x, c.y) / area2;
@@ -150,20 +154,34 @@ HeightmapReport heightmap_check(const Mesh& mesh, const Rational& h) {
         sample(x, y, la * a.z + lb * b.z + lc * c.z);
       }
   }
-  for (auto& [key, acc] : cells) {
+  return to_cells(cells);
+}
+
+HeightmapReport heightmap_check(const Mesh& mesh, const Rational& h) {
+  const ColumnGrid g = column_grid(mesh, h);
+  HeightmapReport r;
+  r.pitch = h;
+  r.i_min = g.i_min, r.i_max = g.i_max, r.j_min = g.j_min, r.j_max = g.j_max;
+  const std::vector<ColumnCell> exact = exact_column_profile(mesh, h);
+  std::map<std::pair<long, long>, const ColumnCell*> sampled;  // a sample lies on the surface: in a solid cell
+  const std::vector<ColumnCell> samples = sampled_column_profile(mesh, h);
+  for (const ColumnCell& c : samples) sampled[{c.j, c.i}] = &c;
+  for (const ColumnCell& c : exact) {
     HeightCell hc;
-    hc.j = key.first, hc.i = key.second;
-    hc.bottom = acc.bottom, hc.top = acc.top;
+    hc.j = c.j, hc.i = c.i;
+    hc.bottom = c.bottom, hc.top = c.top;
     ++r.cells_with_solid;
-    if (acc.sampled) {
-      hc.sampled_bottom = acc.sb, hc.sampled_top = acc.st;
+    const auto it = sampled.find({c.j, c.i});
+    if (it != sampled.end()) {
+      const ColumnCell& s = *it->second;
+      hc.sampled_bottom = s.bottom, hc.sampled_top = s.top;
       Rational d = 0;
-      if (acc.sb - acc.bottom > d) d = acc.sb - acc.bottom;
-      if (acc.top - acc.st > d) d = acc.top - acc.st;
+      if (s.bottom - c.bottom > d) d = s.bottom - c.bottom;
+      if (c.top - s.top > d) d = c.top - s.top;
       hc.deficit = d;
     } else {
       ++r.cells_without_sample;
-      hc.deficit = acc.top - acc.bottom;
+      hc.deficit = c.top - c.bottom;
     }
     if (!hc.conservative()) ++r.non_conservative;
     if (!hc.conservative() && (!r.worst_cell || hc.deficit > r.worst_deficit)) {

@@ -7,6 +7,7 @@
 //   ethN   : N ETH-sized stones = the 16 ETH stones repeated (copy k of stone i is the same mesh).
 // Usage: bench_pack3d_heightmap [--data DIR] [--set eth16|epfl60|eth30|eth60|all] [--orientations identity|z|all]
 #include <chrono>
+#include <ctime>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
@@ -65,7 +66,9 @@ void run(const std::string& name, const Scene& s, const Rational& pitch, AxisTur
     o.turns = turns;
     o.profile = m;
     const auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     const HeightmapPackResult r = pack3d_heightmap(s, o);
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const auto t1 = Clock::now();
     Certify3dOptions co;
     co.jobs = 2;
@@ -77,11 +80,11 @@ void run(const std::string& name, const Scene& s, const Rational& pitch, AxisTur
     for (const PairResult& p : c.pairs)
       if (p.relation == PairRelation::overlap) ov += p.intersection_volume;
     std::cout << "| " << name << " | " << to_string(m) << " | " << s.stones.size() << " | " << r.placed.size() << " | "
-              << to_double(pitch) << " | " << std::fixed << std::setprecision(2) << tp << " | "
+              << std::defaultfloat << to_double(pitch) << " | " << std::fixed << std::setprecision(2) << tp << " | " << cpu << " | "
               << std::chrono::duration<double>(t2 - t1).count() << " | "
               << (m == ProfileModel::sampled ? std::to_string(t_exact / tp).substr(0, 4) + "x" : std::string("")) << " | "
               << (c.feasible ? "feasible" : "infeasible") << " | " << rho(c.metrics.rho_honest) << " | " << rho(c.metrics.rho_bbox)
-              << " | " << c.counts.overlapping_pairs << " | " << std::setprecision(6) << to_double(ov) << " | " << c.counts.outside
+              << " | " << c.counts.overlapping_pairs << " | " << std::scientific << std::setprecision(3) << to_double(ov) << std::defaultfloat << " | " << c.counts.outside
               << " |" << std::endl;
   }
 }
@@ -108,8 +111,8 @@ int main(int argc, char** argv) {
     std::cerr << "data not found under " << data << "\n";
     return 1;
   }
-  std::cout << "| set | profile | stones | placed | pitch | pack s | certify3d s | exact/sampled | verdict | rho_honest | rho_bbox "
-               "| overlapping pairs | overlap volume | outside |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| set | profile | stones | placed | pitch | pack s | pack cpu s | certify3d s | exact/sampled | verdict | rho_honest | rho_bbox "
+               "| overlapping pairs | overlap volume | outside |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   if (set == "eth16" || set == "all") run("eth16 (2x2 m)", make_scene(eth, 16, 2, 10), parse_exact("0.05"), turns);
   if (set == "epfl60" || set == "all") run("epfl60 (50x50 cm)", make_scene(epfl, 60, 50, 200), 1, turns);
   if (set == "eth30" || set == "all") run("eth30 (2.5x2.5 m)", make_scene(eth, 30, parse_exact("2.5"), 10), parse_exact("0.05"), turns);

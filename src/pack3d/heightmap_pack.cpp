@@ -87,7 +87,16 @@ OrientedProfile oriented_profile(const Mesh& mesh, const Pose& orientation, cons
 }
 
 Rational lowest_fit(const ColumnIntervals& cols, const OrientedProfile& p, long ax, long ay, const Rational& z_floor) {
+  // Start bound (speed only): for a cell with T° > B° whose column's lowest interval [lo, hi] has
+  // lo ≤ z_floor + B°, every z ∈ [z_floor, hi − B°) collides (z + B° < hi, z + T° > z + B° ≥ lo).
   Rational z = z_floor;
+  for (const ProfileCell& c : p.cells) {
+    if (!(c.bottom < c.top)) continue;
+    const auto& iv = cols.intervals(ax + c.i, ay + c.j);
+    if (iv.empty() || iv.front().first > z_floor + c.bottom) continue;
+    const Rational b = iv.front().second - c.bottom;
+    if (b > z) z = b;
+  }
   std::size_t start = 0;  // the cell that collided last is tried first
   const std::size_t n = p.cells.size();
   for (;;) {

@@ -290,6 +290,8 @@ TEST_CASE("pack3d heightmap: every packed scene certifies feasible; reruns are i
     o.w_c = *rc::gen::element(Rational(0), Rational(1, 100), Rational(3));
     const HeightmapPackResult r = pack3d_heightmap(s, o);
     RC_ASSERT(r.placed.size() + r.unplaced.size() == ms.size());
+    RC_CLASSIFY(r.placed.size() >= 2, "two or more placed");
+    RC_CLASSIFY(std::any_of(r.placed.begin(), r.placed.end(), [](const HeightmapPlacement& p) { return p.in_void; }), "a void filled");
     const Certify3dReport c = certify3d(r.scene);
     RC_ASSERT(c.feasible);
     RC_ASSERT(c.counts.overlapping_pairs == 0u);

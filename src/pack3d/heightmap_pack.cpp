@@ -170,18 +170,22 @@ struct Packer {
   // last anchor index along an axis for extent w in a floor of length L (−1: does not fit)
   long last_anchor(const Rational& L, const Rational& w) const { return sgn(L - w) < 0 ? -1 : floor_div((L - w) / opt.pitch); }
 
+  // z below the rest height max_m [H(a+m) − B°(m)] (and the floor): placed in a void
+  bool in_void(const OrientedProfile& p, const Candidate& c) const {
+    Rational rest = box.min.z - p.box.min.z;
+    for (const ProfileCell& m : p.cells) {
+      const Rational r = cols.top(c.ax + m.i, c.ay + m.j) - m.bottom;
+      if (r > rest) rest = r;
+    }
+    return c.z < rest;
+  }
+
   // scores anchor (ax, ay) of orientation o; nullopt if it does not fit the container
   std::optional<Candidate> evaluate(const OrientedProfile& p, std::size_t o, long ax, long ay) const {
     Candidate c;
     c.o = o, c.ax = ax, c.ay = ay;
-    Rational rest = box.min.z - p.box.min.z;  // the floor
-    for (const ProfileCell& m : p.cells) {
-      const Rational r = cols.top(ax + m.i, ay + m.j) - m.bottom;
-      if (r > rest) rest = r;
-    }
     c.z = lowest_fit(cols, p, ax, ay, box.min.z - p.box.min.z);
     if (c.z + p.box.max.z > box.max.z) return std::nullopt;  // the slabs do not fit under the lid
-    c.in_void = c.z < rest;
     Rational raised = 0;
     for (const ProfileCell& m : p.cells) {
       const Rational d = c.z + m.top - cols.top(ax + m.i, ay + m.j);
@@ -276,6 +280,7 @@ HeightmapPackResult pack3d_heightmap(const Scene& in, const HeightmapPackOptions
       continue;
     }
     const OrientedProfile& p = *ps[best->o];
+    best->in_void = pk.in_void(p, *best);
     for (const ProfileCell& m : p.cells) pk.cols.insert(best->ax + m.i, best->ay + m.j, best->z + m.bottom, best->z + m.top);
     HeightmapPlacement pl;
     pl.stone = s, pl.orientation = best->o, pl.ax = best->ax, pl.ay = best->ay;

@@ -29,3 +29,6 @@ expect_exit 3 pack3d voxel "$V/stones.json" --voxel 0
 expect_exit 3 pack3d voxel "$V/stones.json" --voxel 1 --quaternion 1,2,3
 expect_exit 2 pack3d voxel "$V/stones.json"
 expect_exit 2 pack3d voxel "$V/stones.json" --voxel 1 --orientations sideways
+expect_exit 4 pack3d voxel "$V/stones.json" --voxel 1/64 --time-limit 0.000001
+expect_output_contains '"time_limit_hit": true'
+expect_output_contains '"verdict": "undecided"'

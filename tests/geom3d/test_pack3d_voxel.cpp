@@ -349,3 +349,31 @@ TEST_CASE("voxel properties: every packed scene certifies; reruns are byte-ident
     RC_ASSERT(dump(to_json(pack3d_voxel(s, o))) == dump(to_json(r)));
   });
 }
+
+TEST_CASE("voxel: free voxels of a mesh container are exactly the voxels inside it (corner oracle)", "[pack3d_voxel]") {
+  // convex container: a closed box lies in it iff its 8 corners do (independent of the surface test)
+  const Mesh t = tetra({Q("-0.5"), Q("-0.25"), 0}, {Q("6.5"), 0, Q("0.5")}, {0, Q("5.75"), Q("0.25")}, {Q("1.5"), Q("1.5"), Q("5.5")});
+  Scene s = scene_of({}, {});
+  s.container_kind = Scene::ContainerKind::mesh;
+  s.container_mesh = t;
+  s.box = bounding_box(t);
+  const auto hs = halfspaces(t);
+  for (const Rational v : {Rational(1), R(1, 2), R(3, 4)}) {
+    const VoxelGrid g = container_voxels(s, v);
+    std::size_t free = 0;
+    for (long z = 0; z < g.n[2]; ++z)
+      for (long x = 0; x < g.n[0]; ++x)
+        for (long y = 0; y < g.n[1]; ++y) {
+          bool inside = true;
+          for (int c = 0; c < 8; ++c) {
+            const Point3 p{s.box.min.x + v * (x + (c & 1)), s.box.min.y + v * (y + (c >> 1 & 1)), s.box.min.z + v * (z + (c >> 2 & 1))};
+            inside = inside && side_convex(hs, p) >= 0;
+          }
+          free += inside;
+          INFO("v " << to_string(v) << " voxel " << x << "," << y << "," << z);
+          CHECK(g.occupied(x, y, z) == !inside);
+        }
+    CHECK(free > 0);
+    CHECK(g.count() + free == g.cells.size());
+  }
+}

@@ -36,6 +36,7 @@ OrderedJson stone_json(const VoxelStone& s) {
 OrderedJson to_json(const VoxelPackResult& r) {
   OrderedJson doc = OrderedJson::object();
   doc["packer"] = "voxel";
+  doc["numbers"] = to_string(r.scene.numbers);
   doc["voxel"] = to_json(r.voxel);
   doc["voxel_double"] = to_double(r.voxel);
   doc["occupancy"] = to_string(r.occupancy);
@@ -47,6 +48,10 @@ OrderedJson to_json(const VoxelPackResult& r) {
     OrderedJson o = pose_json(r.orientations[i]);
     o.erase("translation");
     o["kind"] = turns_name(r.orientations[i]);
+    if (r.orientations[i].kind == Pose::Kind::quaternion) {
+      const auto& q = r.orientations[i].quaternion;
+      o["quaternion"] = OrderedJson::array({to_json(q[0]), to_json(q[1]), to_json(q[2]), to_json(q[3])});
+    }
     ors.push_back(std::move(o));
   }
   doc["orientations"] = std::move(ors);

@@ -48,6 +48,24 @@ struct PyramidLp {
   double seconds = 0;
 };
 
+// Per-stone verdict (issue #10 "verdict per pile and per stone"; docs/stability.md §per-stone): the
+// stone's LOCAL equilibrium, every other stone held fixed (its own 6 rows, the generators of the
+// contacts it is part of). A pile force set restricted to one stone solves its local LP, and a local
+// Farkas vector padded with zeros is a pile Farkas vector: local NOT_ADMISSIBLE => pile NOT_ADMISSIBLE,
+// pile ADMISSIBLE => every stone ADMISSIBLE (then the pile's forces are the certificate, no local LP).
+struct LocalForce {
+  std::size_t contact = 0, point = 0;  // contacts[contact].points[point]
+  Point3 force;                        // exact force ON THIS STONE there
+};
+struct StoneVerdict {
+  StabilityVerdict verdict = StabilityVerdict::undecided;
+  bool from_pile = false;              // admissible because the pile is (certificate: the pile's forces)
+  std::size_t columns = 0;             // unknowns of the local LP (0 when from_pile or no contact)
+  std::vector<LocalForce> forces;      // local ADMISSIBLE: balance this stone alone, inscribed pyramids
+  std::vector<Rational> farkas;        // local NOT_ADMISSIBLE: (v, ω) about the COM, circumscribed
+  std::string reason;                  // undecided: why (between the pyramids, LP limit)
+};
+
 struct StabilityReport {
   StabilityVerdict verdict = StabilityVerdict::undecided;
   std::string reason;
@@ -61,6 +79,11 @@ struct StabilityReport {
   // Friction bracket: the inscribed pyramids contain the Coulomb cones of friction² ≥ mu_in_sq and
   // the circumscribed ones lie inside those of friction² ≤ mu_out_sq (exact, over all contacts).
   Rational mu_in_sq, mu_out_sq;
+  // Per free stone (index into stones; fixed stones have none): free_stones[k] -> stone_verdicts[k].
+  std::vector<StoneVerdict> stone_verdicts;
+  // NOT_ADMISSIBLE pile: the free stones whose six Farkas rows are not all 0 (the stones the
+  // certificate's virtual motion moves), ascending index.
+  std::vector<std::size_t> farkas_stones;
 };
 
 StabilityReport stability(const Scene& scene, const StabilityOptions& options);

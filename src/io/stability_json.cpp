@@ -25,6 +25,34 @@ OrderedJson lp_json(const PyramidLp& lp) {
   return o;
 }
 
+// Per-stone verdict (docs/stability.md §per-stone): forces on this stone, or its (v, ω) Farkas vector.
+OrderedJson stone_verdict_json(const StoneVerdict& v) {
+  OrderedJson o = OrderedJson::object();
+  o["verdict"] = to_string(v.verdict);
+  if (!v.reason.empty()) o["reason"] = v.reason;
+  if (v.from_pile) {
+    o["certificate"] = "pile_forces";
+    return o;
+  }
+  o["unknowns"] = v.columns;
+  if (v.verdict == StabilityVerdict::admissible) {
+    o["certificate"] = "local_forces";
+    OrderedJson fs = OrderedJson::array();
+    for (const LocalForce& f : v.forces) {
+      OrderedJson e = OrderedJson::object();
+      e["contact"] = f.contact;
+      e["point"] = f.point;
+      e["force"] = p3(f.force);
+      fs.push_back(std::move(e));
+    }
+    o["forces"] = std::move(fs);
+  } else if (v.verdict == StabilityVerdict::not_admissible) {
+    o["certificate"] = "local_farkas";
+    o["farkas"] = vec(v.farkas);
+  }
+  return o;
+}
+
 }  // namespace
 
 OrderedJson to_json(const StabilityReport& r, const Scene& scene, const StabilityOptions& opt) {
@@ -34,8 +62,11 @@ OrderedJson to_json(const StabilityReport& r, const Scene& scene, const Stabilit
   doc["friction"] = rat(opt.friction);
   doc["density"] = rat(opt.density);
   doc["facets"] = opt.facets;
+  std::vector<const StoneVerdict*> verdict_of(r.stones.size(), nullptr);
+  for (std::size_t k = 0; k < r.free_stones.size() && k < r.stone_verdicts.size(); ++k) verdict_of[r.free_stones[k]] = &r.stone_verdicts[k];
   OrderedJson stones = OrderedJson::array();
-  for (const StoneBalance& s : r.stones) {
+  for (std::size_t i = 0; i < r.stones.size(); ++i) {
+    const StoneBalance& s = r.stones[i];
     OrderedJson o = OrderedJson::object();
     o["id"] = s.id;
     o["fixed"] = s.fixed;
@@ -51,6 +82,7 @@ OrderedJson to_json(const StabilityReport& r, const Scene& scene, const Stabilit
       if (s.witness_edge) g["witness_edge"] = OrderedJson::array({to_json(s.witness_edge->first), to_json(s.witness_edge->second)});
       o["com_gate"] = std::move(g);
     }
+    if (verdict_of[i]) o["equilibrium"] = stone_verdict_json(*verdict_of[i]);
     stones.push_back(std::move(o));
   }
   doc["stones"] = std::move(stones);
@@ -70,7 +102,12 @@ OrderedJson to_json(const StabilityReport& r, const Scene& scene, const Stabilit
   cert["row_stones"] = std::move(fs);
   cert["inscribed"] = lp_json(r.inscribed);
   cert["circumscribed"] = lp_json(r.circumscribed);
-  if (r.verdict == StabilityVerdict::not_admissible) cert["farkas"] = vec(r.circumscribed.farkas);
+  if (r.verdict == StabilityVerdict::not_admissible) {
+    cert["farkas"] = vec(r.circumscribed.farkas);
+    OrderedJson ms = OrderedJson::array();
+    for (std::size_t i : r.farkas_stones) ms.push_back(scene.stones[i].id);
+    cert["farkas_stones"] = std::move(ms);
+  }
   OrderedJson br = OrderedJson::object();
   br["mu_in_squared"] = rat(r.mu_in_sq);
   br["mu_in_double"] = std::sqrt(to_double(r.mu_in_sq));

@@ -139,11 +139,14 @@ struct System {
   std::vector<Rational> b;
 };
 
-System build_system(const StabilityReport& rep, const std::vector<long>& row_of, const std::vector<Pyramid>& pyr) {
+// Rows 6k..6k+5 for row_stones[k] (row_of[stone] = 6k, −1 for a stone held fixed); columns: the
+// generators at every contact point of a contact with at least one stone that has rows.
+System build_system(const StabilityReport& rep, const std::vector<std::size_t>& row_stones, const std::vector<long>& row_of,
+                    const std::vector<Pyramid>& pyr) {
   System s;
-  s.rows = 6 * rep.free_stones.size();
+  s.rows = 6 * row_stones.size();
   s.b.assign(s.rows, 0);
-  for (std::size_t k = 0; k < rep.free_stones.size(); ++k) s.b[6 * k + 2] = rep.stones[rep.free_stones[k]].mass;
+  for (std::size_t k = 0; k < row_stones.size(); ++k) s.b[6 * k + 2] = rep.stones[row_stones[k]].mass;
   for (std::size_t c = 0; c < rep.contacts.size(); ++c) {
     const Contact& ct = rep.contacts[c];
     const long ra = row_of[ct.a];
@@ -246,6 +249,72 @@ void com_gate(StoneBalance& sb, std::size_t i, const std::vector<Contact>& conta
   }
 }
 
+// The local LP of free stone i (every other stone held fixed; docs/stability.md §per-stone).
+StoneVerdict local_verdict(const StabilityReport& rep, std::size_t i, const std::vector<Pyramid>& in,
+                           const std::vector<Pyramid>& out, double limit) {
+  StoneVerdict v;
+  for (const Contact& c : rep.contacts)
+    if ((c.a == i || (c.other == ContactOther::stone && c.b == i)) && !c.normal_known) {
+      v.reason = "a contact has no supporting plane (vertex/edge configuration)";
+      return v;
+    }
+  std::vector<long> row_of(rep.stones.size(), -1);
+  row_of[i] = 0;
+  const System si = build_system(rep, {i}, row_of, in);
+  v.columns = si.cols.size();
+  if (si.cols.empty()) {  // no contact: y = b (Aᵀy is empty, bᵀy = m² > 0)
+    if (!verify_farkas(si, si.b)) throw Error(ErrorCode::internal, "no-contact Farkas vector failed the exact check");
+    v.verdict = StabilityVerdict::not_admissible, v.farkas = si.b;
+    return v;
+  }
+  std::string note;
+  const PyramidLp a = solve(si, limit, note);
+  if (a.solved && a.feasible && a.verified) {
+    v.verdict = StabilityVerdict::admissible;
+    std::map<std::pair<std::size_t, std::size_t>, Point3> sum;
+    for (std::size_t j = 0; j < si.cols.size(); ++j) {
+      if (sgn(a.lambda[j]) == 0) continue;
+      const Column& col = si.cols[j];
+      const Point3 f = scale(col.g, rep.contacts[col.contact].a == i ? a.lambda[j] : Rational(-a.lambda[j]));
+      auto it = sum.emplace(std::make_pair(col.contact, col.point), Point3{0, 0, 0}).first;
+      it->second = add(it->second, f);
+    }
+    for (const auto& [cp, f] : sum) v.forces.push_back({cp.first, cp.second, f});
+    return v;
+  }
+  const System so = build_system(rep, {i}, row_of, out);
+  const PyramidLp b = solve(so, limit, note);
+  if (b.solved && !b.feasible && b.verified) {
+    v.verdict = StabilityVerdict::not_admissible, v.farkas = b.farkas;
+    return v;
+  }
+  if ((a.solved && a.feasible) || (b.solved && !b.feasible)) v.reason = "the solver's certificate failed the exact check";
+  else if (!a.solved || !b.solved) v.reason = note.empty() ? "LP limit" : note;
+  else v.reason = "feasible with the circumscribed pyramids, infeasible with the inscribed ones (see friction bracket)";
+  return v;
+}
+
+// Per-stone verdicts of the free stones; an admissible pile certifies every stone with its forces.
+void stone_verdicts(StabilityReport& rep, const std::vector<Pyramid>& in, const std::vector<Pyramid>& out, double limit) {
+  rep.stone_verdicts.clear();
+  for (std::size_t i : rep.free_stones) {
+    if (rep.verdict == StabilityVerdict::admissible) {
+      StoneVerdict v;
+      v.verdict = StabilityVerdict::admissible, v.from_pile = true;
+      rep.stone_verdicts.push_back(std::move(v));
+    } else {
+      rep.stone_verdicts.push_back(local_verdict(rep, i, in, out, limit));
+    }
+  }
+  if (rep.verdict == StabilityVerdict::not_admissible)
+    for (std::size_t k = 0; k < rep.free_stones.size(); ++k)
+      for (int r = 0; r < 6; ++r)
+        if (sgn(rep.circumscribed.farkas[6 * k + r]) != 0) {
+          rep.farkas_stones.push_back(rep.free_stones[k]);
+          break;
+        }
+}
+
 }  // namespace
 
 StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
@@ -277,10 +346,17 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
   for (std::size_t i = 0; i < n; ++i)
     if (!rep.stones[i].fixed) row_of[i] = static_cast<long>(6 * rep.free_stones.size()), rep.free_stones.push_back(i);
   for (std::size_t i : rep.free_stones) com_gate(rep.stones[i], i, rep.contacts);
+  const std::vector<Point2> P = circle_points(opt.facets);
+  std::vector<Pyramid> in, out;
+  for (const Contact& c : rep.contacts) {
+    in.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, false));
+    out.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, true));
+  }
   for (const Contact& c : rep.contacts) {
     const bool free_involved = row_of[c.a] >= 0 || (c.other == ContactOther::stone && row_of[c.b] >= 0);
     if (!c.normal_known && free_involved) {
       rep.reason = "a contact of stone '" + scene.stones[c.a].id + "' has no supporting plane (vertex/edge configuration)";
+      stone_verdicts(rep, in, out, opt.time_limit_seconds);
       return rep;
     }
   }
@@ -289,18 +365,12 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
     rep.reason = "no free stone";
     return rep;
   }
-  const std::vector<Point2> P = circle_points(opt.facets);
-  std::vector<Pyramid> in, out;
-  bool first = true;
-  for (const Contact& c : rep.contacts) {
-    in.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, false));
-    out.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, true));
-    const Rational mi = opt.friction * opt.friction * in.back().ratio, mo = opt.friction * opt.friction * out.back().ratio;
-    if (first || mi < rep.mu_in_sq) rep.mu_in_sq = mi;
-    if (first || mo > rep.mu_out_sq) rep.mu_out_sq = mo;
-    first = false;
+  for (std::size_t c = 0; c < rep.contacts.size(); ++c) {
+    const Rational mi = opt.friction * opt.friction * in[c].ratio, mo = opt.friction * opt.friction * out[c].ratio;
+    if (c == 0 || mi < rep.mu_in_sq) rep.mu_in_sq = mi;
+    if (c == 0 || mo > rep.mu_out_sq) rep.mu_out_sq = mo;
   }
-  const System si = build_system(rep, row_of, in);
+  const System si = build_system(rep, rep.free_stones, row_of, in);
   rep.rows = si.rows, rep.columns = si.cols.size();
   std::string note;  // why an LP gave no answer (time limit, solver process died)
   rep.inscribed = solve(si, opt.time_limit_seconds, note);
@@ -314,17 +384,20 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
         Point3& f = rep.forces[si.cols[j].contact][si.cols[j].point];
         f = add(f, scale(si.cols[j].g, rep.inscribed.lambda[j]));
       }
+    stone_verdicts(rep, in, out, opt.time_limit_seconds);
     return rep;
   }
-  const System so = build_system(rep, row_of, out);
+  const System so = build_system(rep, rep.free_stones, row_of, out);
   rep.circumscribed = solve(so, opt.time_limit_seconds, note);
   if (rep.circumscribed.solved && !rep.circumscribed.feasible) {
     if (!rep.circumscribed.verified) throw Error(ErrorCode::internal, "QSopt_ex's Farkas vector failed the exact check");
     rep.verdict = StabilityVerdict::not_admissible;
+    stone_verdicts(rep, in, out, opt.time_limit_seconds);
     return rep;
   }
   if (!rep.inscribed.solved || !rep.circumscribed.solved) rep.reason = note;
   else rep.reason = "feasible with the circumscribed pyramids, infeasible with the inscribed ones (see friction bracket)";
+  stone_verdicts(rep, in, out, opt.time_limit_seconds);
   return rep;
 }
 

@@ -36,3 +36,7 @@ expect_output_contains '"verdict": "not_admissible"'
 expect_exit 0 certify3d "$S/arch.json" --jobs 2
 expect_exit 1 stability "$S/point_off.json" --friction 1
 expect_output_contains '"farkas"'
+# per-stone verdicts (issue #10): the overhanging top cannot stand even with the base held fixed
+expect_exit 1 stability "$S/overhang_500000001_1000000000.json" --friction 0.5
+expect_output_contains '"certificate": "local_farkas"'
+expect_output_contains '"farkas_stones": ['

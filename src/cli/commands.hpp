@@ -36,6 +36,7 @@ void add_merge_command(CLI::App& app, Runner& runner);        // merge (cmd_merg
 void add_diff_command(CLI::App& app, Runner& runner);         // diff nfp | ifp (cmd_diff.cpp, issue #8)
 void add_nest_command(CLI::App& app, Runner& runner);         // nest (cmd_nest.cpp, issue #8)
 void add_settle_commands(CLI::App& app, Runner& runner);      // settle, stability (cmd_settle.cpp)
+void add_diff3d_command(CLI::App& app, Runner& runner);       // diff3d (cmd_diff3d.cpp, issue #10)
 // pack3d heightmap | voxel (issue #11): each file registers its subcommand under the one "pack3d"
 // parent, which the first caller creates.
 inline CLI::App* pack3d_parent(CLI::App& app) {

@@ -107,6 +107,7 @@ int packoracle::cli::run_command_line(int argc, char** argv) {
   cli::add_diff_command(app, runner);
   cli::add_nest_command(app, runner);
   cli::add_settle_commands(app, runner);
+  cli::add_diff3d_command(app, runner);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -40,3 +40,13 @@ expect_output_contains '"farkas"'
 expect_exit 1 stability "$S/overhang_500000001_1000000000.json" --friction 0.5
 expect_output_contains '"certificate": "local_farkas"'
 expect_output_contains '"farkas_stones": ['
+# diff3d (issue #10): a peer's scene judged exactly
+D="$FIX/diff3d"
+expect_exit 1 diff3d "$D/hover.json" --reference "$D/floor.json"
+expect_output_contains '"drop": "1/4"'
+expect_output_contains '"displacement_max": "1/4"'
+expect_exit 0 diff3d "$D/floor.json" --reference "$D/floor.json"
+expect_output_contains '"poses_identical": true'
+expect_exit 1 diff3d "$D/overlap.json" --jobs 2
+expect_output_contains '"interpenetration_total": "3/8"'
+expect_exit 3 diff3d "$D/nosuchfile.json"

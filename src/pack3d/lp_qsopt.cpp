@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <string_view>
 
 #include "packoracle/error.hpp"
 #include "packoracle/resource_limits.hpp"
@@ -98,6 +99,19 @@ mpq_QSprob build_problem(std::size_t rows, const Columns& cols, const std::vecto
 // Protocol (one token per line): ("optimal" | "status" CODE) OBJ n x_1..x_n m y_1..y_m "end"  |  "error" RC.
 [[noreturn]] void child_solve(int fd, std::size_t rows, const Columns& cols, const std::vector<Rational>& b,
                               double time_limit_seconds) {
+  // Test-only fault injection (tests/geom3d/test_lp_child.cpp; docs/stability.md §solver process):
+  // the parent must turn each of these into a typed undecided LP, never a hang or a crash.
+  if (const char* f = std::getenv("PACKORACLE_TEST_LP_FAULT")) {
+    const std::string_view k(f);
+    if (k == "abort") std::abort();
+    if (k == "segv") ::raise(SIGSEGV);
+    if (k == "exit") _exit(9);
+    if (k == "garbage") put(fd, "optimal 1/0x 7\n"), _exit(0);
+    if (k == "truncated") put(fd, "optimal 0 3 1 2\n"), _exit(0);
+    if (k == "silent") _exit(0);
+    if (k == "hang")
+      for (;;) ::pause();
+  }
   QSexactStart();
   mpq_QSprob p = build_problem(rows, cols, b, time_limit_seconds);
   if (!p) put(fd, "error create\n"), _exit(0);

@@ -14,6 +14,7 @@
 #include "packoracle/predicates.hpp"
 #include "src/pack3d/contact3d.hpp"
 #include "src/pack3d/lp_qsopt.hpp"
+#include "src/pack3d/stability_lp.hpp"
 
 namespace packoracle {
 
@@ -399,6 +400,18 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
   else rep.reason = "feasible with the circumscribed pyramids, infeasible with the inscribed ones (see friction bracket)";
   stone_verdicts(rep, in, out, opt.time_limit_seconds);
   return rep;
+}
+
+detail3d::EquilibriumLp detail3d::equilibrium_lp(const StabilityReport& rep, const StabilityOptions& opt, bool circumscribed,
+                                                 std::optional<std::size_t> stone) {
+  const std::vector<Point2> P = circle_points(opt.facets);
+  std::vector<Pyramid> pyr;
+  for (const Contact& c : rep.contacts) pyr.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, circumscribed));
+  std::vector<long> row_of(rep.stones.size(), -1);
+  std::vector<std::size_t> rows = stone ? std::vector<std::size_t>{*stone} : rep.free_stones;
+  for (std::size_t k = 0; k < rows.size(); ++k) row_of[rows[k]] = static_cast<long>(6 * k);
+  System s = build_system(rep, rows, row_of, pyr);
+  return {s.rows, s.cols.size(), std::move(s.entries), std::move(s.b)};
 }
 
 }  // namespace packoracle

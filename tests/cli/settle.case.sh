@@ -50,3 +50,8 @@ expect_output_contains '"poses_identical": true'
 expect_exit 1 diff3d "$D/overlap.json" --jobs 2
 expect_output_contains '"interpenetration_total": "3/8"'
 expect_exit 3 diff3d "$D/nosuchfile.json"
+# the QSopt_ex child crashing (test-only fault injection): undecided, exit 4, never a crash
+export PACKORACLE_TEST_LP_FAULT=abort
+expect_exit 4 stability "$S/ramp.json" --friction 3/4 --fixed ramp
+expect_output_contains '"verdict": "undecided"'
+unset PACKORACLE_TEST_LP_FAULT

@@ -2,14 +2,14 @@
 // peer"; docs/results.md §6.1). The stack scenes of bench_certify3d (16 ETH, 60 EPFL stones) are
 // settled (a) exactly by packoracle settle and (b) by Bullet 3.24 (float build, Debian libbullet-dev):
 // one btConvexHullShape per stone (its posed vertices about the exact COM, as floats), static planes
-// for the floor and the four walls, gravity 9.81 scene units/s², a FIXED step budget (2 s of
+// for the floor and the four walls, gravity 9.81 m/s² in the scene's unit (ETH m, EPFL cm), a FIXED step budget (2 s of
 // simulated time; no convergence test). Bullet's final poses are written as scene documents: the
 // quaternion and origin Bullet holds (floats, exact as binary64 values), the rotation taken as the
 // exact rotation of that quaternion and the translation exact, then judged by diff3d (certify3d's
 // exact intersection volumes and drops; pose differences against the exact settle and between runs
 // with different step sizes / a repeated run). Bullet's discrete world is single-threaded here.
 //
-// Usage: bench_bullet_settle [--data DIR] [--out DIR] [--seconds S]
+// Usage: bench_bullet_settle [--data DIR] [--out DIR] [--seconds S] [--only eth16|epfl60]
 #if __has_include(<btBulletDynamicsCommon.h>) && defined(PACKORACLE_HAVE_BULLET)
 #include <btBulletDynamicsCommon.h>
 #define HAVE_BULLET 1
@@ -44,13 +44,13 @@ struct BulletPose {
 };
 
 // Settles `scene` with Bullet: `steps` fixed steps of dt (no substeps).
-BulletPose bullet_settle(const Scene& scene, double dt, int steps) {
+BulletPose bullet_settle(const Scene& scene, double dt, int steps, double g) {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
-  world.setGravity(btVector3(0, 0, btScalar(-9.81)));
+  world.setGravity(btVector3(0, 0, btScalar(-g)));
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btDefaultMotionState>> states;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
@@ -148,7 +148,7 @@ void row(const std::string& name, const std::string& run, double seconds, const 
 }
 
 void run_scene(const std::string& name, const std::vector<std::string>& files, int cols, const Rational& lift, const Rational& wall,
-           double sim_seconds, const fs::path& out) {
+           double sim_seconds, double g, const fs::path& out) {
   if (files.empty()) {
     std::cout << name << ": data not found, skipped\n";
     return;
@@ -169,7 +169,7 @@ void run_scene(const std::string& name, const std::vector<std::string>& files, i
   for (const Run& r : runs) {
     const int steps = static_cast<int>(sim_seconds / r.dt + 0.5);
     auto a = Clock::now();
-    const BulletPose bp = bullet_settle(initial, r.dt, steps);
+    const BulletPose bp = bullet_settle(initial, r.dt, steps, g);
     auto b = Clock::now();
     scenes.push_back(with_bullet_poses(initial, bp));
     const Scene& s = scenes.back();
@@ -198,20 +198,22 @@ int main(int argc, char** argv) {
   if (const char* d = std::getenv("PACKORACLE_DATA")) data = d;
   fs::path out;
   double sim = 2;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
     else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
     else if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) sim = std::stod(argv[++i]);
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     else {
-      std::cerr << "usage: bench_bullet_settle [--data DIR] [--out DIR] [--seconds S]\n";
+      std::cerr << "usage: bench_bullet_settle [--data DIR] [--out DIR] [--seconds S] [--only eth16|epfl60]\n";
       return 2;
     }
   }
   std::cout << "| scene | run | wall s | overlapping pairs | interpenetration total / max stone (exact, as double) | stones with drop > 0 "
                "(max drop) | falling | outside | max displacement vs exact settle | run-to-run | lowest point z (floor 0) | at rest |\n"
                "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  run_scene("eth16 stack", bench::objs(fs::path(data) / "eth1100_subset", 16), 4, parse_exact("0.05"), 4, sim, out);
-  run_scene("epfl60 stack", bench::objs(fs::path(data) / "stones3d/epfl_stonepacking3d_ex19", 60), 6, parse_exact("0.5"), 60, sim, out);
+  if (only.empty() || only == "eth16") run_scene("eth16 stack", bench::objs(fs::path(data) / "eth1100_subset", 16), 4, parse_exact("0.05"), 4, sim, 9.81, out);  // metres
+  if (only.empty() || only == "epfl60") run_scene("epfl60 stack", bench::objs(fs::path(data) / "stones3d/epfl_stonepacking3d_ex19", 60), 6, parse_exact("0.5"), 60, sim, 981, out);  // centimetres
   return 0;
 #endif
 }

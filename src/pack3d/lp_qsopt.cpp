@@ -224,6 +224,7 @@ void parse_answer(const std::string& text, std::size_t rows, std::size_t cols, F
     res.x = std::move(x);
   } else {
     res.status = FeasibilityResult::Status::infeasible;
+    res.x = std::move(x);  // the optimal λ part too: a block-diagonal LP's zero-slack blocks are feasible
     res.y = std::move(y);
   }
 }

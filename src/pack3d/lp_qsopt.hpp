@@ -17,7 +17,7 @@ struct SparseEntry {
 
 struct FeasibilityResult {
   enum class Status { feasible, infeasible, limit } status = Status::limit;
-  std::vector<Rational> x;  // feasible: λ ≥ 0 with A λ = b
+  std::vector<Rational> x;  // feasible: λ ≥ 0 with A λ = b; infeasible: the λ part of the optimum
   std::vector<Rational> y;  // infeasible: Aᵀ y ≤ 0 and bᵀ y > 0 (Farkas)
   Rational objective;       // optimum of the slack rewrite (0 iff feasible)
   double seconds = 0;

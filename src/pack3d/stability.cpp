@@ -250,6 +250,8 @@ void com_gate(StoneBalance& sb, std::size_t i, const std::vector<Contact>& conta
   }
 }
 
+std::vector<LocalForce> local_forces(const StabilityReport& rep, std::size_t i, const System& si, const std::vector<Rational>& lambda);
+
 // The local LP of free stone i (every other stone held fixed; docs/stability.md §per-stone).
 StoneVerdict local_verdict(const StabilityReport& rep, std::size_t i, const std::vector<Pyramid>& in,
                            const std::vector<Pyramid>& out, double limit) {
@@ -271,16 +273,7 @@ StoneVerdict local_verdict(const StabilityReport& rep, std::size_t i, const std:
   std::string note;
   const PyramidLp a = solve(si, limit, note);
   if (a.solved && a.feasible && a.verified) {
-    v.verdict = StabilityVerdict::admissible;
-    std::map<std::pair<std::size_t, std::size_t>, Point3> sum;
-    for (std::size_t j = 0; j < si.cols.size(); ++j) {
-      if (sgn(a.lambda[j]) == 0) continue;
-      const Column& col = si.cols[j];
-      const Point3 f = scale(col.g, rep.contacts[col.contact].a == i ? a.lambda[j] : Rational(-a.lambda[j]));
-      auto it = sum.emplace(std::make_pair(col.contact, col.point), Point3{0, 0, 0}).first;
-      it->second = add(it->second, f);
-    }
-    for (const auto& [cp, f] : sum) v.forces.push_back({cp.first, cp.second, f});
+    v.verdict = StabilityVerdict::admissible, v.forces = local_forces(rep, i, si, a.lambda);
     return v;
   }
   const System so = build_system(rep, {i}, row_of, out);
@@ -295,17 +288,108 @@ StoneVerdict local_verdict(const StabilityReport& rep, std::size_t i, const std:
   return v;
 }
 
+// Local forces on stone i from a verified λ of its local system.
+std::vector<LocalForce> local_forces(const StabilityReport& rep, std::size_t i, const System& si, const std::vector<Rational>& lambda) {
+  std::map<std::pair<std::size_t, std::size_t>, Point3> sum;
+  for (std::size_t j = 0; j < si.cols.size(); ++j) {
+    if (sgn(lambda[j]) == 0) continue;
+    const Column& col = si.cols[j];
+    const Point3 f = scale(col.g, rep.contacts[col.contact].a == i ? lambda[j] : Rational(-lambda[j]));
+    auto it = sum.emplace(std::make_pair(col.contact, col.point), Point3{0, 0, 0}).first;
+    it->second = add(it->second, f);
+  }
+  std::vector<LocalForce> out;
+  for (const auto& [cp, f] : sum) out.push_back({cp.first, cp.second, f});
+  return out;
+}
+
+// All local LPs of one pyramid kind as ONE block-diagonal LP (one solver process instead of one per
+// stone). The slack rewrite separates by block, so its optimum restricted to a block is optimal for
+// that block; each block's λ / y is re-verified exactly on its own system, and a block whose check
+// fails falls back to its own LP (local_verdict).
+struct Batch {
+  std::vector<std::vector<Rational>> x, y;  // per block, possibly empty
+};
+Batch solve_blocks(const std::vector<System>& blocks, double limit) {
+  std::size_t rows = 0, cols = 0;
+  std::vector<detail3d::SparseEntry> entries;
+  std::vector<Rational> b;
+  for (const System& s : blocks) {
+    for (const auto& e : s.entries) entries.push_back({e.row + rows, e.col + cols, e.value});
+    b.insert(b.end(), s.b.begin(), s.b.end());
+    rows += s.rows, cols += s.cols.size();
+  }
+  const detail3d::FeasibilityResult r = detail3d::lp_feasibility(rows, cols, entries, b, limit);
+  Batch out;
+  std::size_t r0 = 0, c0 = 0;
+  for (const System& s : blocks) {
+    out.x.emplace_back(), out.y.emplace_back();
+    if (r.x.size() == cols) out.x.back().assign(r.x.begin() + c0, r.x.begin() + c0 + s.cols.size());
+    if (r.y.size() == rows) out.y.back().assign(r.y.begin() + r0, r.y.begin() + r0 + s.rows);
+    r0 += s.rows, c0 += s.cols.size();
+  }
+  return out;
+}
+
 // Per-stone verdicts of the free stones; an admissible pile certifies every stone with its forces.
 void stone_verdicts(StabilityReport& rep, const std::vector<Pyramid>& in, const std::vector<Pyramid>& out, double limit) {
-  rep.stone_verdicts.clear();
-  for (std::size_t i : rep.free_stones) {
-    if (rep.verdict == StabilityVerdict::admissible) {
-      StoneVerdict v;
-      v.verdict = StabilityVerdict::admissible, v.from_pile = true;
-      rep.stone_verdicts.push_back(std::move(v));
-    } else {
-      rep.stone_verdicts.push_back(local_verdict(rep, i, in, out, limit));
+  rep.stone_verdicts.assign(rep.free_stones.size(), StoneVerdict{});
+  if (rep.verdict == StabilityVerdict::admissible) {
+    for (StoneVerdict& v : rep.stone_verdicts) v.verdict = StabilityVerdict::admissible, v.from_pile = true;
+    return;
+  }
+  // Stones with a normal-less contact or no contact are decided by local_verdict alone (no LP).
+  std::vector<std::size_t> batch;  // indices k into free_stones
+  std::vector<System> sin, sout;
+  for (std::size_t k = 0; k < rep.free_stones.size(); ++k) {
+    const std::size_t i = rep.free_stones[k];
+    std::vector<long> row_of(rep.stones.size(), -1);
+    row_of[i] = 0;
+    bool normals = true;
+    for (const Contact& c : rep.contacts)
+      if ((c.a == i || (c.other == ContactOther::stone && c.b == i)) && !c.normal_known) normals = false;
+    System s = build_system(rep, {i}, row_of, in);
+    if (!normals || s.cols.empty()) {
+      rep.stone_verdicts[k] = local_verdict(rep, i, in, out, limit);
+      continue;
     }
+    batch.push_back(k);
+    sin.push_back(std::move(s));
+    sout.push_back(build_system(rep, {i}, row_of, out));
+  }
+  std::vector<char> done(batch.size(), 0), in_farkas(batch.size(), 0);
+  if (!batch.empty()) {
+    const Batch bi = solve_blocks(sin, limit);
+    for (std::size_t q = 0; q < batch.size(); ++q) {
+      StoneVerdict& v = rep.stone_verdicts[batch[q]];
+      v.columns = sin[q].cols.size();
+      if (verify_feasible(sin[q], bi.x[q])) {
+        v.verdict = StabilityVerdict::admissible, v.forces = local_forces(rep, rep.free_stones[batch[q]], sin[q], bi.x[q]);
+        done[q] = 1;
+      } else {
+        in_farkas[q] = verify_farkas(sin[q], bi.y[q]);
+      }
+    }
+    std::vector<std::size_t> rest;
+    std::vector<System> srest;
+    for (std::size_t q = 0; q < batch.size(); ++q)
+      if (!done[q]) rest.push_back(q), srest.push_back(sout[q]);
+    if (!rest.empty()) {
+      const Batch bo = solve_blocks(srest, limit);
+      for (std::size_t t = 0; t < rest.size(); ++t) {
+        const std::size_t q = rest[t];
+        StoneVerdict& v = rep.stone_verdicts[batch[q]];
+        if (verify_farkas(sout[q], bo.y[t])) {
+          v.verdict = StabilityVerdict::not_admissible, v.farkas = bo.y[t];
+          done[q] = 1;
+        } else if (in_farkas[q] && verify_feasible(sout[q], bo.x[t])) {
+          v.reason = "feasible with the circumscribed pyramids, infeasible with the inscribed ones (see friction bracket)";
+          done[q] = 1;
+        }
+      }
+    }
+    for (std::size_t q = 0; q < batch.size(); ++q)  // a block the batch did not settle: its own LP
+      if (!done[q]) rep.stone_verdicts[batch[q]] = local_verdict(rep, rep.free_stones[batch[q]], in, out, limit);
   }
   if (rep.verdict == StabilityVerdict::not_admissible)
     for (std::size_t k = 0; k < rep.free_stones.size(); ++k)

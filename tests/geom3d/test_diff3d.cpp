@@ -3,9 +3,11 @@
 // in [1/2,1]×[1/4,1]×[0,1], volume 3/8; a quarter turn about z moves the cube's vertex (1,1,z) to
 // (−1,1,z): displacement 2, |ΔR| = 1.
 #include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
 
 #include "packoracle/diff3d.hpp"
 #include "packoracle/diff3d_json.hpp"
+#include "packoracle/scene3d_json.hpp"
 #include "tests/test_support.hpp"
 
 using namespace packoracle;
@@ -65,4 +67,44 @@ TEST_CASE("diff3d: two cubes overlapping by 3/8, a third hovering 1/10, a quarte
   CHECK(m.missing_in_reference == std::vector<std::string>{"b", "c"});
   CHECK(m.missing_in_peer.empty());
   CHECK_FALSE(m.poses_identical);
+}
+
+// Property: two unit cubes a = [0,1]³ + (0, 0, za), b = a's copy + d. Oracle (closed form, no mesh
+// code): vol(a ∩ b) = Π_k max(0, 1 − |d_k|); the drop of a stone that overlaps nothing is its height
+// above the floor or above the other cube when their xy squares overlap with positive area.
+// Offsets: exact touching (|d| = 1), 1/8 grid, binary64-read decimals (0.1 = its double), ulp nudges.
+TEST_CASE("diff3d: random cube pairs, exact volumes and drops against the closed form", "[diff3d][property]") {
+  rc::prop("box overlap volume and drop", [] {
+    auto coord = [](int lo, int hi) {
+      const int kind = *rc::gen::inRange(0, 4);
+      Rational g(*rc::gen::inRange(lo * 8, hi * 8 + 1), 8);
+      g.canonicalize();  // gmpxx's (num, den) constructor does not
+      if (kind == 0) return Rational(*rc::gen::inRange(lo, hi + 1));                       // touching / coincident faces
+      if (kind == 1) return Rational(g);                                                      // 1/8 grid
+      if (kind == 2) return Rational(to_double(g) + 0.1);                                     // binary64 value of a decimal
+      return Rational(std::nextafter(to_double(g), 10.0));                                   // one ulp past the grid
+    };
+    const Rational za = Rational(abs(coord(0, 2))), dx = coord(-1, 1), dy = coord(-1, 1), dz = coord(-1, 1);
+    const Rational zb = za + dz < 0 ? Rational(0) : Rational(za + dz);
+    const std::string doc = "{\"container\": {\"box\": {\"min\": [-3, -3, 0], \"max\": [5, 5, 8]}}, \"stones\": ["
+                            "{\"id\": \"a\", \"mesh\": \"../settle/cube.off\", \"pose\": {\"translation\": [0, 0, \"" + to_string(za) + "\"]}},"
+                            "{\"id\": \"b\", \"mesh\": \"../settle/cube.off\", \"pose\": {\"translation\": [\"" + to_string(dx) + "\", \"" +
+                            to_string(dy) + "\", \"" + to_string(zb) + "\"]}}]}";
+    const Scene s = read_scene_json(parse_json_exact(doc, "p"), fixture("diff3d"));
+    const Diff3dReport r = diff3d(s);
+    RC_LOG() << doc << " drops " << (r.stones[0].drop ? to_string(*r.stones[0].drop) : "none") << " "
+             << (r.stones[1].drop ? to_string(*r.stones[1].drop) : "none") << "\n";
+    auto ov = [](const Rational& d) { return std::max(Rational(0), Rational(1 - abs(d))); };
+    const Rational vol = ov(dx) * ov(dy) * ov(Rational(zb - za));
+    RC_ASSERT(r.stones[0].interpenetration == vol);
+    RC_ASSERT(r.interpenetration_total == vol);
+    RC_ASSERT(r.overlapping_pairs == (sgn(vol) > 0 ? 1u : 0u));
+    if (sgn(vol) == 0) {
+      const bool xy = sgn(ov(dx)) > 0 && sgn(ov(dy)) > 0;  // xy squares overlap with positive area
+      const Rational drop_a = xy && zb + 1 <= za ? Rational(za - zb - 1) : za;
+      const Rational drop_b = xy && za + 1 <= zb ? Rational(zb - za - 1) : zb;
+      RC_ASSERT(r.stones[0].drop && *r.stones[0].drop == drop_a);
+      RC_ASSERT(r.stones[1].drop && *r.stones[1].drop == drop_b);
+    }
+  });
 }

@@ -14,6 +14,7 @@
 #include "packoracle/predicates.hpp"
 #include "src/pack3d/contact3d.hpp"
 #include "src/pack3d/lp_qsopt.hpp"
+#include "src/pack3d/stability_lp.hpp"
 
 namespace packoracle {
 
@@ -139,11 +140,14 @@ struct System {
   std::vector<Rational> b;
 };
 
-System build_system(const StabilityReport& rep, const std::vector<long>& row_of, const std::vector<Pyramid>& pyr) {
+// Rows 6k..6k+5 for row_stones[k] (row_of[stone] = 6k, −1 for a stone held fixed); columns: the
+// generators at every contact point of a contact with at least one stone that has rows.
+System build_system(const StabilityReport& rep, const std::vector<std::size_t>& row_stones, const std::vector<long>& row_of,
+                    const std::vector<Pyramid>& pyr) {
   System s;
-  s.rows = 6 * rep.free_stones.size();
+  s.rows = 6 * row_stones.size();
   s.b.assign(s.rows, 0);
-  for (std::size_t k = 0; k < rep.free_stones.size(); ++k) s.b[6 * k + 2] = rep.stones[rep.free_stones[k]].mass;
+  for (std::size_t k = 0; k < row_stones.size(); ++k) s.b[6 * k + 2] = rep.stones[row_stones[k]].mass;
   for (std::size_t c = 0; c < rep.contacts.size(); ++c) {
     const Contact& ct = rep.contacts[c];
     const long ra = row_of[ct.a];
@@ -246,6 +250,156 @@ void com_gate(StoneBalance& sb, std::size_t i, const std::vector<Contact>& conta
   }
 }
 
+std::vector<LocalForce> local_forces(const StabilityReport& rep, std::size_t i, const System& si, const std::vector<Rational>& lambda);
+
+// The local LP of free stone i (every other stone held fixed; docs/stability.md §per-stone).
+StoneVerdict local_verdict(const StabilityReport& rep, std::size_t i, const std::vector<Pyramid>& in,
+                           const std::vector<Pyramid>& out, double limit) {
+  StoneVerdict v;
+  for (const Contact& c : rep.contacts)
+    if ((c.a == i || (c.other == ContactOther::stone && c.b == i)) && !c.normal_known) {
+      v.reason = "a contact has no supporting plane (vertex/edge configuration)";
+      return v;
+    }
+  std::vector<long> row_of(rep.stones.size(), -1);
+  row_of[i] = 0;
+  const System si = build_system(rep, {i}, row_of, in);
+  v.columns = si.cols.size();
+  if (si.cols.empty()) {  // no contact: y = b (Aᵀy is empty, bᵀy = m² > 0)
+    if (!verify_farkas(si, si.b)) throw Error(ErrorCode::internal, "no-contact Farkas vector failed the exact check");
+    v.verdict = StabilityVerdict::not_admissible, v.farkas = si.b;
+    return v;
+  }
+  std::string note;
+  const PyramidLp a = solve(si, limit, note);
+  if (a.solved && a.feasible && a.verified) {
+    v.verdict = StabilityVerdict::admissible, v.forces = local_forces(rep, i, si, a.lambda);
+    return v;
+  }
+  const System so = build_system(rep, {i}, row_of, out);
+  const PyramidLp b = solve(so, limit, note);
+  if (b.solved && !b.feasible && b.verified) {
+    v.verdict = StabilityVerdict::not_admissible, v.farkas = b.farkas;
+    return v;
+  }
+  if ((a.solved && a.feasible) || (b.solved && !b.feasible)) v.reason = "the solver's certificate failed the exact check";
+  else if (!a.solved || !b.solved) v.reason = note.empty() ? "LP limit" : note;
+  else v.reason = "feasible with the circumscribed pyramids, infeasible with the inscribed ones (see friction bracket)";
+  return v;
+}
+
+// Local forces on stone i from a verified λ of its local system.
+std::vector<LocalForce> local_forces(const StabilityReport& rep, std::size_t i, const System& si, const std::vector<Rational>& lambda) {
+  std::map<std::pair<std::size_t, std::size_t>, Point3> sum;
+  for (std::size_t j = 0; j < si.cols.size(); ++j) {
+    if (sgn(lambda[j]) == 0) continue;
+    const Column& col = si.cols[j];
+    const Point3 f = scale(col.g, rep.contacts[col.contact].a == i ? lambda[j] : Rational(-lambda[j]));
+    auto it = sum.emplace(std::make_pair(col.contact, col.point), Point3{0, 0, 0}).first;
+    it->second = add(it->second, f);
+  }
+  std::vector<LocalForce> out;
+  for (const auto& [cp, f] : sum) out.push_back({cp.first, cp.second, f});
+  return out;
+}
+
+// All local LPs of one pyramid kind as ONE block-diagonal LP (one solver process instead of one per
+// stone). The slack rewrite separates by block, so its optimum restricted to a block is optimal for
+// that block; each block's λ / y is re-verified exactly on its own system, and a block whose check
+// fails falls back to its own LP (local_verdict).
+struct Batch {
+  std::vector<std::vector<Rational>> x, y;  // per block, possibly empty
+};
+Batch solve_blocks(const std::vector<System>& blocks, double limit) {
+  std::size_t rows = 0, cols = 0;
+  std::vector<detail3d::SparseEntry> entries;
+  std::vector<Rational> b;
+  for (const System& s : blocks) {
+    for (const auto& e : s.entries) entries.push_back({e.row + rows, e.col + cols, e.value});
+    b.insert(b.end(), s.b.begin(), s.b.end());
+    rows += s.rows, cols += s.cols.size();
+  }
+  const detail3d::FeasibilityResult r = detail3d::lp_feasibility(rows, cols, entries, b, limit);
+  Batch out;
+  std::size_t r0 = 0, c0 = 0;
+  for (const System& s : blocks) {
+    out.x.emplace_back(), out.y.emplace_back();
+    if (r.x.size() == cols) out.x.back().assign(r.x.begin() + c0, r.x.begin() + c0 + s.cols.size());
+    if (r.y.size() == rows) out.y.back().assign(r.y.begin() + r0, r.y.begin() + r0 + s.rows);
+    r0 += s.rows, c0 += s.cols.size();
+  }
+  return out;
+}
+
+// Per-stone verdicts of the free stones; an admissible pile certifies every stone with its forces.
+void stone_verdicts(StabilityReport& rep, const std::vector<Pyramid>& in, const std::vector<Pyramid>& out, double limit) {
+  rep.stone_verdicts.assign(rep.free_stones.size(), StoneVerdict{});
+  if (rep.verdict == StabilityVerdict::admissible) {
+    for (StoneVerdict& v : rep.stone_verdicts) v.verdict = StabilityVerdict::admissible, v.from_pile = true;
+    return;
+  }
+  // Stones with a normal-less contact or no contact are decided by local_verdict alone (no LP).
+  std::vector<std::size_t> batch;  // indices k into free_stones
+  std::vector<System> sin, sout;
+  for (std::size_t k = 0; k < rep.free_stones.size(); ++k) {
+    const std::size_t i = rep.free_stones[k];
+    std::vector<long> row_of(rep.stones.size(), -1);
+    row_of[i] = 0;
+    bool normals = true;
+    for (const Contact& c : rep.contacts)
+      if ((c.a == i || (c.other == ContactOther::stone && c.b == i)) && !c.normal_known) normals = false;
+    System s = build_system(rep, {i}, row_of, in);
+    if (!normals || s.cols.empty()) {
+      rep.stone_verdicts[k] = local_verdict(rep, i, in, out, limit);
+      continue;
+    }
+    batch.push_back(k);
+    sin.push_back(std::move(s));
+    sout.push_back(build_system(rep, {i}, row_of, out));
+  }
+  std::vector<char> done(batch.size(), 0), in_farkas(batch.size(), 0);
+  if (!batch.empty()) {
+    const Batch bi = solve_blocks(sin, limit);
+    for (std::size_t q = 0; q < batch.size(); ++q) {
+      StoneVerdict& v = rep.stone_verdicts[batch[q]];
+      v.columns = sin[q].cols.size();
+      if (verify_feasible(sin[q], bi.x[q])) {
+        v.verdict = StabilityVerdict::admissible, v.forces = local_forces(rep, rep.free_stones[batch[q]], sin[q], bi.x[q]);
+        done[q] = 1;
+      } else {
+        in_farkas[q] = verify_farkas(sin[q], bi.y[q]);
+      }
+    }
+    std::vector<std::size_t> rest;
+    std::vector<System> srest;
+    for (std::size_t q = 0; q < batch.size(); ++q)
+      if (!done[q]) rest.push_back(q), srest.push_back(sout[q]);
+    if (!rest.empty()) {
+      const Batch bo = solve_blocks(srest, limit);
+      for (std::size_t t = 0; t < rest.size(); ++t) {
+        const std::size_t q = rest[t];
+        StoneVerdict& v = rep.stone_verdicts[batch[q]];
+        if (verify_farkas(sout[q], bo.y[t])) {
+          v.verdict = StabilityVerdict::not_admissible, v.farkas = bo.y[t];
+          done[q] = 1;
+        } else if (in_farkas[q] && verify_feasible(sout[q], bo.x[t])) {
+          v.reason = "feasible with the circumscribed pyramids, infeasible with the inscribed ones (see friction bracket)";
+          done[q] = 1;
+        }
+      }
+    }
+    for (std::size_t q = 0; q < batch.size(); ++q)  // a block the batch did not settle: its own LP
+      if (!done[q]) rep.stone_verdicts[batch[q]] = local_verdict(rep, rep.free_stones[batch[q]], in, out, limit);
+  }
+  if (rep.verdict == StabilityVerdict::not_admissible)
+    for (std::size_t k = 0; k < rep.free_stones.size(); ++k)
+      for (int r = 0; r < 6; ++r)
+        if (sgn(rep.circumscribed.farkas[6 * k + r]) != 0) {
+          rep.farkas_stones.push_back(rep.free_stones[k]);
+          break;
+        }
+}
+
 }  // namespace
 
 StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
@@ -277,10 +431,17 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
   for (std::size_t i = 0; i < n; ++i)
     if (!rep.stones[i].fixed) row_of[i] = static_cast<long>(6 * rep.free_stones.size()), rep.free_stones.push_back(i);
   for (std::size_t i : rep.free_stones) com_gate(rep.stones[i], i, rep.contacts);
+  const std::vector<Point2> P = circle_points(opt.facets);
+  std::vector<Pyramid> in, out;
+  for (const Contact& c : rep.contacts) {
+    in.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, false));
+    out.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, true));
+  }
   for (const Contact& c : rep.contacts) {
     const bool free_involved = row_of[c.a] >= 0 || (c.other == ContactOther::stone && row_of[c.b] >= 0);
     if (!c.normal_known && free_involved) {
       rep.reason = "a contact of stone '" + scene.stones[c.a].id + "' has no supporting plane (vertex/edge configuration)";
+      stone_verdicts(rep, in, out, opt.time_limit_seconds);
       return rep;
     }
   }
@@ -289,18 +450,12 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
     rep.reason = "no free stone";
     return rep;
   }
-  const std::vector<Point2> P = circle_points(opt.facets);
-  std::vector<Pyramid> in, out;
-  bool first = true;
-  for (const Contact& c : rep.contacts) {
-    in.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, false));
-    out.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, true));
-    const Rational mi = opt.friction * opt.friction * in.back().ratio, mo = opt.friction * opt.friction * out.back().ratio;
-    if (first || mi < rep.mu_in_sq) rep.mu_in_sq = mi;
-    if (first || mo > rep.mu_out_sq) rep.mu_out_sq = mo;
-    first = false;
+  for (std::size_t c = 0; c < rep.contacts.size(); ++c) {
+    const Rational mi = opt.friction * opt.friction * in[c].ratio, mo = opt.friction * opt.friction * out[c].ratio;
+    if (c == 0 || mi < rep.mu_in_sq) rep.mu_in_sq = mi;
+    if (c == 0 || mo > rep.mu_out_sq) rep.mu_out_sq = mo;
   }
-  const System si = build_system(rep, row_of, in);
+  const System si = build_system(rep, rep.free_stones, row_of, in);
   rep.rows = si.rows, rep.columns = si.cols.size();
   std::string note;  // why an LP gave no answer (time limit, solver process died)
   rep.inscribed = solve(si, opt.time_limit_seconds, note);
@@ -314,18 +469,33 @@ StabilityReport stability(const Scene& scene, const StabilityOptions& opt) {
         Point3& f = rep.forces[si.cols[j].contact][si.cols[j].point];
         f = add(f, scale(si.cols[j].g, rep.inscribed.lambda[j]));
       }
+    stone_verdicts(rep, in, out, opt.time_limit_seconds);
     return rep;
   }
-  const System so = build_system(rep, row_of, out);
+  const System so = build_system(rep, rep.free_stones, row_of, out);
   rep.circumscribed = solve(so, opt.time_limit_seconds, note);
   if (rep.circumscribed.solved && !rep.circumscribed.feasible) {
     if (!rep.circumscribed.verified) throw Error(ErrorCode::internal, "QSopt_ex's Farkas vector failed the exact check");
     rep.verdict = StabilityVerdict::not_admissible;
+    stone_verdicts(rep, in, out, opt.time_limit_seconds);
     return rep;
   }
   if (!rep.inscribed.solved || !rep.circumscribed.solved) rep.reason = note;
   else rep.reason = "feasible with the circumscribed pyramids, infeasible with the inscribed ones (see friction bracket)";
+  stone_verdicts(rep, in, out, opt.time_limit_seconds);
   return rep;
+}
+
+detail3d::EquilibriumLp detail3d::equilibrium_lp(const StabilityReport& rep, const StabilityOptions& opt, bool circumscribed,
+                                                 std::optional<std::size_t> stone) {
+  const std::vector<Point2> P = circle_points(opt.facets);
+  std::vector<Pyramid> pyr;
+  for (const Contact& c : rep.contacts) pyr.push_back(pyramid(c.normal_known ? c.normal : Point3{0, 0, 1}, opt.friction, P, circumscribed));
+  std::vector<long> row_of(rep.stones.size(), -1);
+  std::vector<std::size_t> rows = stone ? std::vector<std::size_t>{*stone} : rep.free_stones;
+  for (std::size_t k = 0; k < rows.size(); ++k) row_of[rows[k]] = static_cast<long>(6 * k);
+  System s = build_system(rep, rows, row_of, pyr);
+  return {s.rows, s.cols.size(), std::move(s.entries), std::move(s.b)};
 }
 
 }  // namespace packoracle

@@ -23,6 +23,7 @@
 #include <iostream>
 #include <map>
 
+#include "benchmarks/stack_scene.hpp"
 #include "packoracle/certify3d.hpp"
 #include "packoracle/certify3d_json.hpp"
 #include "packoracle/json_io.hpp"
@@ -38,34 +39,21 @@ namespace {
 double secs(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 // grid: stone i at column i mod cols, row i / cols (pitch), lifted by lift·(i mod 3).
-// stack: the first half on a grid whose pitch is the largest xy extent (no lateral overlap), resting
-// on the floor; the second half above them (offset pitch/8), `lift` above the first layer top.
-std::string scene_json(const std::vector<std::string>& files, int cols, Rational pitch, const Rational& lift,
+// stack: benchmarks/stack_scene.hpp (half on a floor grid, half `lift` above the first layer).
+std::string scene_json(const std::vector<std::string>& files, int cols, const Rational& pitch, const Rational& lift,
                        const Rational& wall, bool stack) {
+  if (stack) return bench::stack_scene_json(files, cols, lift, wall);
   std::vector<Box3> boxes;
   for (const std::string& f : files) boxes.push_back(bounding_box(read_mesh(f)));
-  const std::size_t half = stack ? (files.size() + 1) / 2 : files.size();
-  Rational layer_top = 0;
-  if (stack) {
-    pitch = 0;
-    for (const Box3& b : boxes) {
-      pitch = std::max(pitch, Rational(b.max.x - b.min.x));
-      pitch = std::max(pitch, Rational(b.max.y - b.min.y));
-    }
-    for (std::size_t i = 0; i < half; ++i) layer_top = std::max(layer_top, Rational(boxes[i].max.z - boxes[i].min.z));
-  }
-  const long rows = static_cast<long>((half + cols - 1) / cols);
+  const long rows = static_cast<long>((files.size() + cols - 1) / cols);
   std::string s = "{\"container\": {\"box\": {\"min\": [\"" + to_string(Rational(-wall)) + "\", \"" +
                   to_string(Rational(-wall)) + "\", 0], \"max\": [\"" + to_string(Rational(pitch * cols + wall)) + "\", \"" +
                   to_string(Rational(pitch * rows + wall)) + "\", \"" + to_string(Rational(wall * 4)) + "\"]}}, \"stones\": [";
   for (std::size_t i = 0; i < files.size(); ++i) {
     const Box3& b = boxes[i];
-    const bool upper = i >= half;
-    const std::size_t k = upper ? i - half : i;
-    const Rational off = upper ? Rational(pitch / 8) : Rational(0);
-    const Rational x = pitch * static_cast<long>(k % cols) + off - (b.min.x + b.max.x) / 2;
-    const Rational y = pitch * static_cast<long>(k / cols) + off - (b.min.y + b.max.y) / 2;
-    const Rational z = -b.min.z + (stack ? (upper ? Rational(layer_top + lift) : Rational(0)) : Rational(lift * static_cast<long>(i % 3)));
+    const Rational x = pitch * static_cast<long>(i % cols) - (b.min.x + b.max.x) / 2;
+    const Rational y = pitch * static_cast<long>(i / cols) - (b.min.y + b.max.y) / 2;
+    const Rational z = -b.min.z + Rational(lift * static_cast<long>(i % 3));
     s += std::string(i ? ", " : "") + "{\"id\": \"" + fs::path(files[i]).stem().string() + "\", \"mesh\": \"" + files[i] +
          "\", \"pose\": {\"translation\": [\"" + to_string(x) + "\", \"" + to_string(y) + "\", \"" + to_string(z) + "\"]}}";
   }
@@ -158,16 +146,6 @@ void run(const std::string& name, const std::vector<std::string>& files, int col
             << (secs(p0, p1) > 0 ? secs(c2, c3) / secs(p0, p1) : 0.0) << " | " << rel_disagree << " |\n";
 }
 
-std::vector<std::string> objs(const fs::path& dir, std::size_t max) {
-  std::vector<std::string> out;
-  if (!fs::is_directory(dir)) return out;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".obj") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  if (out.size() > max) out.resize(max);
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -185,8 +163,8 @@ int main(int argc, char** argv) {
   std::cout << "| scene | stones | bbox pairs | overlap/touch/separate | drop events | read s | certify3d s (1 job) "
                "| certify3d s (jobs) | identical | Epick do_intersect s | Epick hits | disagree | drop cross-check | verdict | rho_honest / rho_bbox | relations / Epick | relation disagree |\n"
                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto eth = objs(fs::path(data) / "eth1100_subset", 16);
-  const auto epfl = objs(fs::path(data) / "stones3d/epfl_stonepacking3d_ex19", 60);
+  const auto eth = bench::objs(fs::path(data) / "eth1100_subset", 16);
+  const auto epfl = bench::objs(fs::path(data) / "stones3d/epfl_stonepacking3d_ex19", 60);
   run("eth16 grid", eth, 4, parse_exact("0.8"), parse_exact("0.1"), 2, false, jobs);
   run("eth16 stack", eth, 4, 0, parse_exact("0.05"), 4, true, jobs);
   run("epfl60 grid", epfl, 8, 12, 1, 30, false, jobs);

@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "benchmarks/stack_scene.hpp"
 #include "packoracle/certify3d.hpp"
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/pack3d_heightmap.hpp"
@@ -22,16 +23,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-std::vector<std::string> objs(const fs::path& dir, std::size_t max) {
-  std::vector<std::string> out;
-  if (!fs::is_directory(dir)) return out;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".obj") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  if (out.size() > max) out.resize(max);
-  return out;
-}
 
 // n stones cycling through `files`; box [0,F]×[0,F]×[0,Z]
 Scene make_scene(const std::vector<std::string>& files, std::size_t n, const Rational& F, const Rational& Z) {
@@ -105,8 +96,8 @@ int main(int argc, char** argv) {
     }
   }
   const AxisTurns turns = orient == "all" ? AxisTurns::all : orient == "z" ? AxisTurns::z : AxisTurns::identity;
-  const auto eth = objs(fs::path(data) / "eth1100_subset", 16);
-  const auto epfl = objs(fs::path(data) / "stones3d/epfl_stonepacking3d_ex19", 60);
+  const auto eth = bench::objs(fs::path(data) / "eth1100_subset", 16);
+  const auto epfl = bench::objs(fs::path(data) / "stones3d/epfl_stonepacking3d_ex19", 60);
   if (eth.empty() || epfl.empty()) {
     std::cerr << "data not found under " << data << "\n";
     return 1;

@@ -16,6 +16,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "benchmarks/stack_scene.hpp"
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/pack3d_voxel.hpp"
 
@@ -43,10 +44,7 @@ int main(int argc, char** argv) {
   }
   const bool epfl = set == "epfl60";
   const fs::path dir = fs::path(data) / (epfl ? "stones3d/epfl_stonepacking3d_ex19" : "eth1100_subset");
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".obj") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = bench::objs(dir, SIZE_MAX);
   if (files.empty()) {
     std::cerr << "no stones in " << dir << "\n";
     return 77;

@@ -1,6 +1,6 @@
-// The "stack" scenes of bench_certify3d (same layout, same numbers; its scene_json/objs are private to
-// that file): half the stones on a non-overlapping floor grid, the other half `lift` above the first
-// layer's top, offset pitch/8. Used by bench_bullet_settle and bench_settle_stability (issue #10).
+// The stone sets (objs) and the "stack" scenes of the 3D benchmarks: half the stones on a
+// non-overlapping floor grid, the other half `lift` above the first layer's top, offset pitch/8.
+// Used by bench_certify3d, bench_bullet_settle, bench_settle_stability and the pack3d benchmarks.
 #pragma once
 #include <algorithm>
 #include <filesystem>

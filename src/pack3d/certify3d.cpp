@@ -6,12 +6,12 @@
 #include <memory>
 #include <exception>
 #include <mutex>
-#include <thread>
 
 #include "src/pack3d/drop3d.hpp"
 #include "src/pack3d/pair_filter.hpp"
 #include "src/pack3d/solid_ops.hpp"
 #include "packoracle/resource_limits.hpp"
+#include "src/core/worker_threads.hpp"
 
 namespace packoracle {
 
@@ -63,10 +63,7 @@ void parallel_for(std::size_t n, unsigned jobs, F&& f) {
       }
     }
   };
-  std::vector<std::thread> pool;
-  const unsigned t = static_cast<unsigned>(std::min<std::size_t>(jobs, n));
-  for (unsigned k = 0; k < t; ++k) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
+  run_worker_threads(static_cast<int>(std::min<std::size_t>(jobs, n)), worker);
   if (failure) std::rethrow_exception(failure);
 }
 

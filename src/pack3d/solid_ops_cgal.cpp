@@ -11,6 +11,7 @@
 #include "packoracle/error.hpp"
 #include "src/geom3d/cgal_convert3.hpp"
 #include "src/pack3d/solid_ops.hpp"
+#include "packoracle/resource_limits.hpp"
 
 namespace packoracle::detail3d {
 namespace {
@@ -151,6 +152,7 @@ struct ExactSolid::Impl {
 };
 
 ExactSolid::ExactSolid(const Mesh& m) : impl_(std::make_unique<Impl>()) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   impl_->sm = to_sm(m);
   impl_->side = std::make_unique<Side>(impl_->sm);
 }
@@ -159,6 +161,7 @@ ExactSolid::ExactSolid(ExactSolid&&) noexcept = default;
 ExactSolid& ExactSolid::operator=(ExactSolid&&) noexcept = default;
 
 int ExactSolid::side(const Point3& p) const {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   switch ((*impl_->side)(to_cgal(p))) {
     case CGAL::ON_BOUNDED_SIDE: return 1;
     case CGAL::ON_BOUNDARY: return 0;
@@ -167,11 +170,13 @@ int ExactSolid::side(const Point3& p) const {
 }
 
 bool surfaces_intersect(const Mesh& a, const Mesh& b) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   SM A = to_sm(a), B = to_sm(b);
   return PMP::do_intersect(A, B);
 }
 
 SolidIntersection intersect_solids(const Mesh& a, const Mesh& b, bool want_witness) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   SolidIntersection r;
   SM A = to_sm(a), B = to_sm(b);
   auto ecm_a = A.add_property_map<EI, bool>("e:constrained", false).first;
@@ -238,6 +243,7 @@ SolidIntersection intersect_solids(const Mesh& a, const Mesh& b, bool want_witne
 }
 
 Rational union_volume(const std::vector<Mesh>& solids) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   const std::size_t k = solids.size();
   std::vector<SM> S;
   S.reserve(k);
@@ -280,6 +286,7 @@ Rational union_volume(const std::vector<Mesh>& solids) {
 }
 
 std::optional<Rational> intersection_volume_boolean(const Mesh& a, const Mesh& b) {
+  limits::NoRefusalScope no_refusal;  // CGAL is not exception-safe (resource_limits.hpp)
   SM A = to_sm(a), B = to_sm(b), out;
   if (!PMP::corefine_and_compute_intersection(A, B, out)) return std::nullopt;
   return signed_volume(out);

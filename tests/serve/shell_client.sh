@@ -34,7 +34,7 @@ exec {SRV[1]}>&-
 wait "$SRV_PID"; [ $? -eq 0 ] && ok "stdin: server exits 0 at end of input" || bad "stdin: server exit"
 # TCP mode through bash's /dev/tcp
 "$BIN" serve --listen 127.0.0.1:0 --jobs 2 2> "$W/srv.err" & SPID=$!
-for _ in $(seq 100); do grep -q listening "$W/srv.err" && break; sleep 0.1; done
+for _ in $(seq 600); do grep -q listening "$W/srv.err" && break; sleep 0.1; done  # up to 60 s: the loaded CI machine
 PORT=$(sed -n 's/.*listening on 127.0.0.1:\([0-9]*\).*/\1/p' "$W/srv.err")
 [ -n "$PORT" ] && ok "tcp: listening on $PORT" || bad "tcp: no port"
 exec 5<>"/dev/tcp/127.0.0.1/$PORT"

@@ -26,4 +26,11 @@ struct XmlDocument {
 // Throws Error(io_error | invalid_argument | bad_number) naming the file and the element.
 XmlDocument read_xml(const std::string& path);
 
+// A polygon of an <nfp>/<ifp> entry in its pose: `angle` (a multiple of 90°) as k = angle/90 exact
+// quarter turns (x, y) → (−y, x) in the file's own coordinates, then (bbox_min) translated so that
+// its bounding box starts at (0, 0). The direction is the one the files' NFPs fit (docs/diff.md §4:
+// 425 of 578 rotated fu/mao/marques NFPs are closer under it, 5 under the opposite one).
+// Throws Error(invalid_argument) naming `where` for another angle or an invalid ring.
+Polygon posed_polygon(const Ring& ring, const Rational& angle, bool bbox_min, const std::string& where);
+
 }  // namespace packoracle::esicup

@@ -27,8 +27,16 @@ constexpr const char* to_string(OrderKind k) {
   return names[static_cast<int>(k)];
 }
 
+// Placement rule (§1.6): bottom_left = p* of F; boundary = the verified vertex of F with the largest
+// rim-contact score c(p) − 2|A(p) ∩ O| if its contact passes c ≥ κ·min(per(B), P), else p*
+// (docs/nest.md §9). Lengths (square roots) are compared exactly.
+enum class Mode { bottom_left, boundary };
+constexpr const char* to_string(Mode m) { return m == Mode::bottom_left ? "bottom-left" : "boundary"; }
+
 struct Options {
   std::optional<Rule> rule;     // default: xy for strips, yx otherwise
+  Mode mode = Mode::bottom_left;
+  Rational kappa = Rational(1, 4);  // boundary mode: the acceptance fraction κ ≥ 0
   Rational spacing = 0;         // σ between parts
   Rational margin = 0;          // m to the container boundary
   int orders = 1;               // K
@@ -49,6 +57,7 @@ struct PlacedPart {
   Point2 translation{Rational(0), Rational(0)};
   size_t container = 0;       // bins: index into NestResult::bins
   int dimension = 2;          // dimension of the part of F that p* lies in (2, 1, 0)
+  bool by_boundary = false;   // boundary mode: placed by the rim-contact rule (else bottom-left)
   Polygon placed;             // exact placed polygon
 };
 
@@ -76,6 +85,8 @@ struct OrderSummary {  // one start of the multi-start
 struct Stats {  // of the chosen order (deterministic counts)
   long steps = 0, rotations_tried = 0, rotations_pruned = 0, feasible_calls = 0;
   long nfp_computed = 0, nfp_reused = 0, obstacles_skipped = 0, undecided_candidates = 0;
+  // boundary mode: vertices scored, placements by the rim rule, fallbacks to bottom-left, rim-full skips
+  long boundary_candidates = 0, boundary_placements = 0, boundary_fallbacks = 0, rim_full_skips = 0;
 };
 
 struct NestResult {

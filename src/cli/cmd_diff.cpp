@@ -211,17 +211,6 @@ struct XmlOutcome {
   std::string message;
 };
 
-Polygon xml_pose(const Ring& r, const Rational& angle, bool bbox_min, const std::string& where) {
-  const Rational k = angle / 90;
-  if (k.get_den() != 1) throw Error(ErrorCode::invalid_argument, where + ": angle is not a multiple of 90");
-  Polygon p = rotated_quarter_turns(make_polygon(r, {}), static_cast<int>(((k.get_num().get_si() % 4) + 4) % 4));
-  if (bbox_min) {
-    const Box2 b = bounding_box(p);
-    p = translated(p, Point2{-b.min.x, -b.min.y});
-  }
-  return p;
-}
-
 std::vector<Segment2> boundary_of(const Region& r) {
   std::vector<Segment2> out;
   for (const Polygon& f : r.faces) append_boundary_segments(f, out);
@@ -242,8 +231,8 @@ XmlOutcome xml_entry(const esicup::XmlDocument& doc, const esicup::PairEntry& e,
       if (it == doc.polygons.end()) throw Error(ErrorCode::invalid_argument, where + ": no polygon " + id);
       return it->second;
     };
-    const Polygon a = xml_pose(ring(e.static_id), e.static_angle, is_nfp && bbox_min, where);
-    const Polygon b = xml_pose(ring(e.orbiting_id), e.orbiting_angle, bbox_min, where);
+    const Polygon a = esicup::posed_polygon(ring(e.static_id), e.static_angle, is_nfp && bbox_min, where);
+    const Polygon b = esicup::posed_polygon(ring(e.orbiting_id), e.orbiting_angle, bbox_min, where);
     diff2d::Candidate c;
     c.faces.push_back(make_polygon(ring(e.result_id), {}));
     // extents do not depend on the reference point: NFP width = width(A) + width(B), IFP width =

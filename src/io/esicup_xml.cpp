@@ -98,4 +98,15 @@ XmlDocument read_xml(const std::string& path) {
   return doc;
 }
 
+Polygon posed_polygon(const Ring& r, const Rational& angle, bool bbox_min, const std::string& where) {
+  const Rational k = angle / 90;
+  if (k.get_den() != 1) throw Error(ErrorCode::invalid_argument, where + ": angle is not a multiple of 90");
+  Polygon p = rotated_quarter_turns(make_polygon(r, {}), static_cast<int>(((k.get_num().get_si() % 4) + 4) % 4));
+  if (bbox_min) {
+    const Box2 b = bounding_box(p);
+    p = translated(p, Point2{-b.min.x, -b.min.y});
+  }
+  return p;
+}
+
 }  // namespace packoracle::esicup

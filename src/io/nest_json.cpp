@@ -70,6 +70,10 @@ OrderedJson options_json(const NestResult& r) {
   o["seed"] = r.options.seed;
   o["time_limit"] = r.options.time_limit;
   o["angle_bits"] = r.options.angle_bits;
+  if (r.options.mode == Mode::boundary) {  // only in boundary mode: bottom-left output is unchanged
+    o["mode"] = to_string(r.options.mode);
+    o["kappa"] = exact(r.options.kappa);
+  }
   return o;
 }
 
@@ -132,6 +136,7 @@ OrderedJson to_json(const NestResult& r, const Instance& inst) {
     o["translation"] = packoracle::to_json(p.translation);
     if (r.kind == certify::LayoutKind::bins) o["bin"] = static_cast<long>(p.container);
     o["dimension"] = p.dimension;
+    if (r.options.mode == Mode::boundary) o["placed_by"] = p.by_boundary ? "boundary" : "bottom-left";
     pls.push_back(std::move(o));
   }
   n["placements"] = std::move(pls);
@@ -153,6 +158,12 @@ OrderedJson to_json(const NestResult& r, const Instance& inst) {
   st["nfp_reused"] = r.stats.nfp_reused;
   st["obstacles_skipped"] = r.stats.obstacles_skipped;
   st["undecided_candidates"] = r.stats.undecided_candidates;
+  if (r.options.mode == Mode::boundary) {
+    st["boundary_candidates"] = r.stats.boundary_candidates;
+    st["boundary_placements"] = r.stats.boundary_placements;
+    st["boundary_fallbacks"] = r.stats.boundary_fallbacks;
+    st["rim_full_skips"] = r.stats.rim_full_skips;
+  }
   n["stats"] = std::move(st);
   OrderedJson c = OrderedJson::object();
   c["verdict"] = certify::to_string(r.report.verdict);

@@ -19,6 +19,7 @@
 #include "packoracle/nest.hpp"
 #include "packoracle/nest2d.hpp"
 #include "src/nest2d/feasible_internal.hpp"
+#include "src/nest2d/nest_boundary.hpp"
 #include "src/nest2d/nest_internal_types.hpp"
 
 namespace packoracle::nest {
@@ -49,6 +50,7 @@ struct Bin {
   std::vector<Polygon> polys;
   Rational max_x;  // strips: max x of the placed parts (starts at the container's min x)
   bool any = false;
+  detail::Occupancy occ;  // boundary mode: the occupied rim arcs O
 };
 
 Polygon rect(const Rational& x0, const Rational& y0, const Rational& x1, const Rational& y1) {
@@ -100,6 +102,9 @@ struct Ctx {
   std::vector<bool> rect;       // that sheet is an axis rectangle (clipping allowed)
   Rational clearance = 0;       // σ given to the feasible set
   Rational strip_height = 0;
+  std::vector<detail::Rim> rims;             // boundary mode: per container, the rim (margin applied)
+  std::vector<detail::SqrtSum> rim_lengths;  // P
+  std::vector<detail::SqrtSum> perimeters;   // per item type: per(B) (rotation-invariant, exact)
   std::chrono::steady_clock::time_point deadline;
   bool has_deadline = false;
   bool expired() const { return has_deadline && std::chrono::steady_clock::now() >= deadline; }
@@ -116,6 +121,7 @@ struct Candidate {
   Point2 p;    // the translation p* of the rotated shape
   Point2 key;  // p* + min corner of the rotated shape's box: what rotations are compared by
   int dim = 2;
+  bool boundary = false;  // chosen by the rim-contact rule
 };
 
 struct OrderRun {
@@ -213,7 +219,73 @@ bool clipped_sheet(const Ctx& ctx, const Bin& bin, const RotShape& rs, const std
   return true;
 }
 
+// Every vertex of F (face vertices, edge ends, points): the verified candidates of boundary mode.
+std::vector<Point2> region_vertices(const Region& f) {
+  std::vector<Point2> v;
+  for (const Polygon& face : f.faces) {
+    v.insert(v.end(), face.outer.begin(), face.outer.end());
+    for (const Ring& h : face.holes) v.insert(v.end(), h.begin(), h.end());
+  }
+  for (const Segment2& e : f.edges) v.push_back(e.a), v.push_back(e.b);
+  v.insert(v.end(), f.points.begin(), f.points.end());
+  return v;
+}
+
+struct Scored {
+  Candidate c;
+  detail::BoundaryScore s;
+};
+
+// Boundary mode (§1.6, docs/nest.md §9): over every rotation and every vertex of its F, the largest
+// score c(p) − 2|A(p) ∩ O| wins (ties: the least box corner under the rule, then the first
+// rotation); it is placed if its contact passes κ·min(per(B), P), else the bottom-left candidate.
+std::optional<Candidate> best_boundary(const Ctx& ctx, Cache& cache, const Bin& bin, size_t item, Stats& st) {
+  const detail::Rim& rim = ctx.rims[bin.container];
+  std::optional<Candidate> bl;
+  std::optional<Scored> top;
+  for (size_t r = 0; r < ctx.types[item].size(); ++r) {
+    const RotShape& rs = ctx.types[item][r];
+    Polygon sheet;
+    bool is_base = true;
+    if (!clipped_sheet(ctx, bin, rs, std::nullopt, sheet, is_base)) {
+      ++st.rotations_pruned;
+      continue;
+    }
+    ++st.rotations_tried;
+    Region f;
+    if (!feasible_for(ctx, cache, bin, item, r, sheet, is_base, st, f)) continue;
+    Point2 p;
+    if (!detail::region_lexmin(f, ctx.rule, p)) continue;
+    const Point2 key{p.x + rs.bb.min.x, p.y + rs.bb.min.y};
+    if (!bl || detail::rule_less(ctx.rule, key, bl->key)) bl = Candidate{r, p, key, detail::dimension_at(f, p)};
+    for (const Point2& v : region_vertices(f)) {
+      ++st.boundary_candidates;
+      const Point2 vk{v.x + rs.bb.min.x, v.y + rs.bb.min.y};
+      Scored sc{Candidate{r, v, vk, 2, true}, detail::boundary_score(rim, bin.occ, detail::rim_contact(rim, translated(rs.shape, v)))};
+      int cmp = 1;
+      if (top) {
+        cmp = (sc.s.score - top->s.score).sign();
+        if (cmp == 0) cmp = detail::rule_less(ctx.rule, vk, top->c.key) ? 1 : -1;  // equal keys: the earlier rotation stays
+      }
+      if (cmp > 0) {
+        sc.c.dim = detail::dimension_at(f, v);
+        top = std::move(sc);
+      }
+    }
+  }
+  if (top && detail::accepted(top->s.contact, ctx.opt.kappa, ctx.perimeters[item], ctx.rim_lengths[bin.container])) {
+    ++st.boundary_placements;
+    return top->c;
+  }
+  if (bl) ++st.boundary_fallbacks;
+  return bl;
+}
+
 std::optional<Candidate> best_in_bin(const Ctx& ctx, Cache& cache, const Bin& bin, size_t item, Stats& st) {
+  if (ctx.opt.mode == Mode::boundary) {
+    if (!detail::rim_full(ctx.rims[bin.container], bin.occ)) return best_boundary(ctx, cache, bin, item, st);
+    ++st.rim_full_skips;
+  }
   std::optional<Candidate> best;
   for (size_t r = 0; r < ctx.types[item].size(); ++r) {
     const RotShape& rs = ctx.types[item][r];
@@ -249,7 +321,9 @@ void place(const Ctx& ctx, OrderRun& run, size_t bin_index, const PartRef& part,
   pp.translation = c.p;
   pp.container = bin_index;
   pp.dimension = c.dim;
+  pp.by_boundary = c.boundary;
   pp.placed = translated(rs.shape, c.p);
+  if (ctx.opt.mode == Mode::boundary) detail::occupy(bin.occ, detail::rim_contact(ctx.rims[bin.container], pp.placed));
   const Box2 bb{{rs.bb.min.x + c.p.x, rs.bb.min.y + c.p.y}, {rs.bb.max.x + c.p.x, rs.bb.max.y + c.p.y}};
   bin.obs.push_back({part.item, c.rot, c.p, pp.placed, bb});
   bin.polys.push_back(pp.placed);
@@ -383,6 +457,19 @@ void prepare_sheets(Ctx& ctx) {
     ctx.sheets.push_back(sh);
     ctx.rect.push_back(r);
   }
+  if (ctx.opt.mode != Mode::boundary) return;
+  // the rim: the boundary of the region the parts must lie in (an axis rectangle shrunk by m; another
+  // sheet as given, touched only when max(σ, m) = 0)
+  for (const certify::Container& c : ctx.inst.containers) {
+    Polygon region = c.shape;
+    if (is_axis_rect(region) && m > 0) {
+      const Box2 b = bounding_box(region);
+      region = rect(b.min.x + m, b.min.y + m, b.max.x - m, b.max.y - m);
+    }
+    ctx.rims.push_back(detail::make_rim(region));
+    ctx.rim_lengths.push_back(detail::rim_length(ctx.rims.back()));
+  }
+  for (const certify::ItemType& it : ctx.inst.items) ctx.perimeters.push_back(detail::perimeter(it.shape));
 }
 
 // The densest layout wins (§1.5 multi-start): density / utilization, ties by order index.
@@ -440,13 +527,16 @@ NestResult nest(const Layout& inst, const Options& options) {
   if (inst.containers.empty()) throw Error(ErrorCode::invalid_argument, "nest: the instance has no container");
   for (const certify::ItemType& t : inst.items)
     if (t.min_quality) throw Error(ErrorCode::invalid_argument, "nest: quality zones (min_quality) are not supported");
-  Ctx ctx{inst, options, Rule::yx, LayoutKind::sheet, {}, {}, {}, 0, 0, {}, false};
+  Ctx ctx{inst, options, Rule::yx, LayoutKind::sheet, {}, {}, {}, 0, 0, {}, {}, {}, {}, false};
   ctx.kind = inst.kind;
   if (ctx.kind == LayoutKind::sheet && inst.containers.size() != 1) throw Error(ErrorCode::invalid_argument, "nest: a sheet instance has one container");
   if (ctx.kind == LayoutKind::strip) {
     if (!inst.strip_height) throw Error(ErrorCode::invalid_argument, "nest: a strip instance needs a strip height");
     ctx.strip_height = *inst.strip_height;
   }
+  if (options.mode == Mode::boundary && ctx.kind == LayoutKind::strip)
+    throw Error(ErrorCode::invalid_argument, "nest: boundary mode needs a sheet or bins (a strip has no closed rim)");
+  if (options.kappa < 0) throw Error(ErrorCode::invalid_argument, "nest: --kappa must be >= 0");
   ctx.rule = options.rule ? *options.rule : ctx.kind == LayoutKind::strip ? Rule::xy : Rule::yx;
   ctx.types = prepare_types(inst, options);
   prepare_sheets(ctx);

@@ -190,3 +190,129 @@ TEST_CASE("nest properties: certified output, p* equals the brute-force minimum"
     RC_TAG(r.unplaced.empty() ? "all placed" : "some unplaced");
   });
 }
+
+namespace {
+
+// Rim contact by a second method (boundary mode, docs/nest.md §9): the generated sheets are axis
+// rectangles (with an axis hole), so only horizontal / vertical part edges can lie on the rim, and
+// the contact is Σ of 1D interval overlaps on equal lines: rational, no square roots.
+Rational axis_contact(const Polygon& sheet, const Polygon& part) {
+  std::vector<std::pair<Point2, Point2>> rim, edges;
+  auto ring_edges = [](const Ring& r, std::vector<std::pair<Point2, Point2>>& out) {
+    for (size_t i = 0; i < r.size(); ++i) out.emplace_back(r[i], r[(i + 1) % r.size()]);
+  };
+  ring_edges(sheet.outer, rim);
+  for (const Ring& h : sheet.holes) ring_edges(h, rim);
+  ring_edges(part.outer, edges);
+  for (const Ring& h : part.holes) ring_edges(h, edges);
+  Rational c = 0;
+  for (const auto& [u, v] : edges)
+    for (const auto& [a, b] : rim) {
+      Rational lo, hi;
+      if (u.y == v.y && a.y == b.y && u.y == a.y) {
+        lo = std::max(std::min(u.x, v.x), std::min(a.x, b.x));
+        hi = std::min(std::max(u.x, v.x), std::max(a.x, b.x));
+      } else if (u.x == v.x && a.x == b.x && u.x == a.x) {
+        lo = std::max(std::min(u.y, v.y), std::min(a.y, b.y));
+        hi = std::min(std::max(u.y, v.y), std::max(a.y, b.y));
+      } else {
+        continue;
+      }
+      if (lo < hi) c += hi - lo;
+    }
+  return c;
+}
+
+// The perimeter when every edge is axis-parallel (rational), else nullopt.
+std::optional<Rational> axis_perimeter(const Polygon& p) {
+  Rational s = 0;
+  auto ring = [&](const Ring& r) {
+    for (size_t i = 0; i < r.size(); ++i) {
+      const Point2& u = r[i];
+      const Point2& v = r[(i + 1) % r.size()];
+      if (u.x != v.x && u.y != v.y) return false;
+      s += abs(Rational(v.x - u.x)) + abs(Rational(v.y - u.y));
+    }
+    return true;
+  };
+  if (!ring(p.outer)) return std::nullopt;
+  for (const Ring& h : p.holes)
+    if (!ring(h)) return std::nullopt;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("nest properties: boundary mode certifies; its choice beats every rotation's p* in contact", "[property][nest][boundary]") {
+  rc::prop("boundary", [] {
+    const Frame f = gen_frame();
+    const int W = *rc::gen::inRange(3, 8), H = *rc::gen::inRange(2, 6);
+    Layout L;
+    L.name = "prop";
+    L.format = "packoracle";
+    L.kind = LayoutKind::sheet;
+    certify::Container c;
+    c.id = "sheet";
+    std::vector<Ring> holes;
+    if (W >= 5 && H >= 4 && *rc::gen::inRange(0, 3) == 0) holes.push_back({f(2, 1), f(2, 2), f(3, 2), f(3, 1)});
+    c.shape = make_polygon({f(0, 0), f(W, 0), f(W, H), f(0, H)}, holes);
+    L.containers.push_back(c);
+    const int ntypes = *rc::gen::inRange(1, 4);
+    long copies = 0;
+    for (int t = 0; t < ntypes; ++t) {
+      certify::ItemType it;
+      it.id = std::to_string(t);
+      it.shape = gen_piece(Frame{f.s, f.ox * (t % 2), f.oy * (t % 2)}, *rc::gen::inRange(1, 4), *rc::gen::inRange(1, 4));
+      it.demand = *rc::gen::inRange(1, 3);
+      copies += it.demand;
+      std::vector<Rational> rots;
+      const int first = *rc::gen::inRange(0, 4), n = *rc::gen::inRange(1, 3);
+      for (int k = 0; k < n; ++k) rots.push_back(90 * ((first + k) % 4));
+      it.orientations = rots;
+      L.items.push_back(it);
+    }
+    RC_PRE(copies <= 4);
+    nest::Options opt;
+    opt.mode = nest::Mode::boundary;
+    opt.kappa = *rc::gen::element(Rational(0), ratio(1, 4), ratio(1, 2));
+    if (*rc::gen::inRange(0, 4) == 0) opt.rule = nest::Rule::xy;
+    const nest::NestResult r = nest::nest(L, opt);
+
+    // (1) the layout document certifies feasible through certify's own reader
+    nest::Instance in;
+    in.layout = L;
+    in.path = "prop";
+    certify::ReadRequest rq;
+    rq.layout_path = "prop";
+    const std::vector<Layout> back = certify::read_layouts(parse_json_exact(dump(nest::to_layout_document(r, in)), "doc"), rq);
+    RC_ASSERT(back.size() == 1u);
+    RC_ASSERT(certify::certify(back[0], {}).verdict == certify::Verdict::feasible);
+
+    // (2) per step, against feasible_set_reference given the parts placed before: a boundary
+    // placement has contact ≥ that of every rotation's exact p*; a fallback has p* and every
+    // rotation's p* below the acceptance threshold (when the perimeter is rational)
+    const Polygon& sheet = L.containers[0].shape;
+    const std::optional<Rational> P = axis_perimeter(sheet);
+    std::vector<Polygon> placed;
+    bool any_boundary = false;
+    for (const nest::PlacedPart& p : r.placements) {
+      const certify::ItemType& it = L.items[p.item];
+      const Rational mine = axis_contact(sheet, p.placed);
+      const std::optional<Rational> per = axis_perimeter(it.shape);
+      for (const Rational& deg : *it.orientations) {
+        const int k = static_cast<int>(mpz_class(Rational(deg / 90).get_num()).get_si());
+        const Polygon shape = rotated_quarter_turns(it.shape, k);
+        bool found;
+        const Point2 p0 = lexmin(feasible_set_reference(FeasibleProblem{sheet, placed, shape, 0}).feasible, r.rule, found);
+        if (!found) continue;
+        const Rational other = axis_contact(sheet, translated(shape, p0));
+        if (p.by_boundary) RC_ASSERT(mine >= other);
+        else if (per && P && opt.kappa > 0) RC_ASSERT(other < opt.kappa * std::min(*per, *P));  // κ = 0: only rim-full skips fall back
+      }
+      if (p.by_boundary && per && P) RC_ASSERT(mine >= opt.kappa * std::min(*per, *P));
+      any_boundary = any_boundary || p.by_boundary;
+      placed.push_back(p.placed);
+    }
+    RC_TAG(any_boundary ? "some boundary placement" : "bottom-left only");
+  });
+}

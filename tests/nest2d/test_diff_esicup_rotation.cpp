@@ -42,12 +42,13 @@ TEST_CASE("esicup xml: the quarter-turn direction the files' NFPs fit (fu)", "[d
   }
   REQUIRE(seen33);
   REQUIRE(seen35);
-  const double m90 = to_double(mismatch(doc, "nfpPolygon33", 90)), m90_opposite = to_double(mismatch(doc, "nfpPolygon33", -90));
-  const double m270 = to_double(mismatch(doc, "nfpPolygon35", 270)), m270_opposite = to_double(mismatch(doc, "nfpPolygon35", -270));
-  CHECK(m90 == Approx(31).epsilon(0.02));
-  CHECK(m270 == Approx(23.5).epsilon(0.02));
-  CHECK(m90_opposite == Approx(186).epsilon(0.02));
-  CHECK(m270_opposite == Approx(206.5).epsilon(0.02));
+  // exact areas; the float oracle printed the same values (31.000, 23.500, 186.000, 206.500)
+  const Rational m90 = mismatch(doc, "nfpPolygon33", 90), m90_opposite = mismatch(doc, "nfpPolygon33", -90);
+  const Rational m270 = mismatch(doc, "nfpPolygon35", 270), m270_opposite = mismatch(doc, "nfpPolygon35", -270);
+  CHECK(m90 == 31);
+  CHECK(m270 == ratio(47, 2));
+  CHECK(m90_opposite == 186);
+  CHECK(m270_opposite == ratio(413, 2));
   CHECK(m90 * 4 < m90_opposite);
   CHECK(m270 * 4 < m270_opposite);
 }

@@ -65,7 +65,7 @@ packoracle_layer(packoracle_nest2d nest2d)                # NFP, IFP, feasible s
 packoracle_layer(packoracle_certify2d certify2d)          # layout certification (issue #3)
 packoracle_layer(packoracle_3d geom3d pack3d io/3d)       # meshes, scenes (§2, issue #4); io/3d: their readers/writers
 target_link_libraries(packoracle_nest2d PUBLIC packoracle_core)
-target_link_libraries(packoracle_certify2d PUBLIC packoracle_core packoracle_nest2d)
+target_link_libraries(packoracle_certify2d PUBLIC packoracle_core)  # certify2d uses no nest2d symbol (nm-checked, issue #8)
 target_link_libraries(packoracle_3d PUBLIC packoracle_core)
 
 # --- command-line tool -------------------------------------------------------------------------

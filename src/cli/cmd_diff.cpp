@@ -8,11 +8,7 @@
 #include <memory>
 
 #include "packoracle/esicup_xml.hpp"
-// the ESICUP jagua-rs instance reader of the benchmarks (same items, same pair enumeration)
-#ifndef PACKORACLE_DATA_DEFAULT
-#define PACKORACLE_DATA_DEFAULT "../shared/data"
-#endif
-#include "benchmarks/esicup.hpp"
+#include "packoracle/nest_json.hpp"
 
 #include "packoracle/diff2d.hpp"
 #include "packoracle/diff_json.hpp"
@@ -367,16 +363,23 @@ void add_diff_sweep(CLI::App* parent, Runner& runner) {
   sub->callback([o, &runner] {
     runner.action = [o] {
       const Rational g = parse_exact(o->grid);
-      const bench::Instance inst = bench::load_instance(o->instance);
-      const size_t m = inst.items.size();
+      // the items of the jagua-rs instance (read by nest's reader), each translated so that its
+      // bounding box starts at (0, 0), as benchmarks/bench_nfp.cpp enumerates them
+      const nest::Instance in = nest::read_instance(o->instance, certify::InputFormat::jagua, NumberModel::decimal);
+      std::vector<Polygon> shapes;
+      for (const certify::ItemType& t : in.layout.items) {
+        const Box2 b = bounding_box(t.shape);
+        shapes.push_back(translated(t.shape, Point2{-b.min.x, -b.min.y}));
+      }
+      const size_t m = shapes.size();
       long pairs = 0, with_ff = 0, with_fb = 0, with_lost = 0, equal = 0;
       Rational max_ff = 0, max_fb = 0, max_ff_rel = 0, max_fb_rel = 0;
       OrderedJson list = OrderedJson::array();
       for (size_t i = 0; i < m; ++i)
         for (size_t j = 0; j < m; ++j)
           for (int r = 0; r < 4; ++r) {
-            const Polygon& a = inst.items[i].shape;
-            const Polygon b = rotated_quarter_turns(inst.items[j].shape, r);
+            const Polygon& a = shapes[i];
+            const Polygon b = rotated_quarter_turns(shapes[j], r);
             const Nfp n = nfp(a, b);
             const auto d = diff2d::diff_nfp(a, b, n, diff2d::clipper1_nfp(a, b, g), diff2d::Interpretation::open);
             ++pairs;
@@ -407,7 +410,7 @@ void add_diff_sweep(CLI::App* parent, Runner& runner) {
             list.push_back(std::move(e));
           }
       OrderedJson s = OrderedJson::object();
-      s["instance"] = inst.name;
+      s["instance"] = in.layout.name;
       s["grid"] = to_json(g);
       s["pairs"] = pairs;
       s["equal"] = equal;

@@ -25,26 +25,13 @@ struct Opts {
   bool sampled = false;
 };
 
-std::array<Rational, 4> parse_quaternion(const std::string& text, NumberModel m) {
-  std::array<Rational, 4> q;
-  std::size_t pos = 0;
-  for (int k = 0; k < 4; ++k) {
-    const std::size_t comma = text.find(',', pos);
-    if ((k < 3) != (comma != std::string::npos))
-      throw Error(ErrorCode::invalid_argument, "--quaternion takes w,x,y,z (four numbers), got '" + text + "'");
-    q[k] = apply_number_model(parse_exact(text.substr(pos, k < 3 ? comma - pos : std::string::npos)), m);
-    pos = comma + 1;
-  }
-  return q;
-}
-
 ExitCode run(const Opts& o) {
   const NumberModel m = parse_number_model(o.numbers);
   const Scene input = read_scene(o.stones, m);
   HeightmapPackOptions opt;
   opt.pitch = apply_number_model(parse_exact(o.pitch), m);
   opt.turns = o.orientations == "all" ? AxisTurns::all : o.orientations == "z" ? AxisTurns::z : AxisTurns::identity;
-  for (const std::string& q : o.quaternions) opt.quaternions.push_back(parse_quaternion(q, m));
+  for (const std::string& q : o.quaternions) opt.quaternions.push_back(parse_quaternion_option(q, m));
   opt.w_h = apply_number_model(parse_exact(o.wh), m);
   opt.w_c = apply_number_model(parse_exact(o.wc), m);
   opt.max_candidates = o.max_candidates;

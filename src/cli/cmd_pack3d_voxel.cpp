@@ -10,21 +10,6 @@
 
 namespace packoracle::cli {
 
-namespace {
-// "w,x,y,z": four exact numbers (decimal or p/q).
-std::array<Rational, 4> voxel_quaternion(const std::string& text) {
-  std::array<Rational, 4> q;
-  std::size_t pos = 0;
-  for (int i = 0; i < 4; ++i) {
-    const std::size_t comma = text.find(',', pos);
-    if ((i < 3) != (comma != std::string::npos))
-      throw Error(ErrorCode::invalid_argument, "--quaternion wants w,x,y,z (four numbers), got '" + text + "'");
-    q[i] = parse_exact(text.substr(pos, i < 3 ? comma - pos : std::string::npos));
-    pos = comma + 1;
-  }
-  return q;
-}
-}  // namespace
 
 void add_pack3d_voxel_command(CLI::App& app, Runner& runner) {
   struct Opts {
@@ -55,11 +40,12 @@ void add_pack3d_voxel_command(CLI::App& app, Runner& runner) {
   add_numbers_option(sub, opts->numbers);
   sub->callback([opts, &runner] {
     runner.action = [opts] {
-      const Scene scene = read_scene(opts->stones, parse_number_model(opts->numbers));
+      const NumberModel model = parse_number_model(opts->numbers);
+      const Scene scene = read_scene(opts->stones, model);
       VoxelPackOptions o;
       o.voxel = parse_exact(opts->voxel);
       o.turns = opts->orientations == "identity" ? AxisTurns::identity : opts->orientations == "all" ? AxisTurns::all : AxisTurns::z;
-      for (const std::string& q : opts->quaternions) o.quaternions.push_back(voxel_quaternion(q));
+      for (const std::string& q : opts->quaternions) o.quaternions.push_back(parse_quaternion_option(q, model));
       o.occupancy = opts->occupancy == "open" ? VoxelOccupancy::open : VoxelOccupancy::closed;
       o.order = opts->order == "input" ? VoxelOrder::input : VoxelOrder::volume;
       o.max_rounds = opts->max_rounds;

@@ -4,6 +4,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <functional>
 #include <string>
 
@@ -38,6 +39,20 @@ void add_nest_command(CLI::App& app, Runner& runner);         // nest (cmd_nest.
 void add_settle_commands(CLI::App& app, Runner& runner);      // settle, stability (cmd_settle.cpp)
 void add_pack3d_voxel_command(CLI::App& app, Runner& runner); // pack3d voxel (cmd_pack3d_voxel.cpp, issue #11)
 void add_diff3d_command(CLI::App& app, Runner& runner);       // diff3d (cmd_diff3d.cpp, issue #10)
+// --quaternion w,x,y,z of the pack3d commands: four exact numbers (decimal or p/q) read under the
+// --numbers model; anything else is invalid_argument.
+inline std::array<Rational, 4> parse_quaternion_option(const std::string& text, NumberModel m) {
+  std::array<Rational, 4> q;
+  std::size_t pos = 0;
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t comma = text.find(',', pos);
+    if ((k < 3) != (comma != std::string::npos))
+      throw Error(ErrorCode::invalid_argument, "--quaternion takes w,x,y,z (four numbers), got '" + text + "'");
+    q[k] = apply_number_model(parse_exact(text.substr(pos, k < 3 ? comma - pos : std::string::npos)), m);
+    pos = comma + 1;
+  }
+  return q;
+}
 // pack3d heightmap | voxel (issue #11): each file registers its subcommand under the one "pack3d"
 // parent, which the first caller creates.
 inline CLI::App* pack3d_parent(CLI::App& app) {

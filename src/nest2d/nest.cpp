@@ -12,7 +12,6 @@
 #include <chrono>
 #include <map>
 #include <mutex>
-#include <thread>
 #include <tuple>
 
 #include "packoracle/error.hpp"
@@ -21,6 +20,7 @@
 #include "src/nest2d/feasible_internal.hpp"
 #include "src/nest2d/nest_boundary.hpp"
 #include "src/nest2d/nest_internal_types.hpp"
+#include "src/core/worker_threads.hpp"
 
 namespace packoracle::nest {
 
@@ -575,10 +575,7 @@ NestResult nest(const Layout& inst, const Options& options) {
     }
   };
   const int nthreads = std::max(1, std::min(options.jobs, K));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  run_worker_threads(nthreads, worker);
   if (first_error) throw *first_error;
 
   int chosen = -1;

@@ -15,6 +15,18 @@ expect_output_contains '"utilization": "13/18"'
 expect_exit 0 certify "$NT/b.bin0.json"
 expect_exit 0 certify "$NT/b.sol.json" --input-format jagua
 expect_output_contains '"verdict": "feasible"'
+# boundary mode (§1.6) on the same bins: by hand each 2x2 touches the rim along 6 in either corner
+# of its 3x2 bin, the 1x1 along 3 at (2,0) or (2,1): still 3 bins, U = 13/18, certified feasible
+expect_exit 0 nest "$NF/bins_small.json" --mode boundary -o "$NT/bb.json" --quiet
+expect_output_contains '"mode": "boundary"'
+expect_output_contains '"placed_by": "boundary"'
+expect_output_contains '"utilization": "13/18"'
+expect_exit 0 certify "$NT/bb.bin0.json"
+expect_output_contains '"verdict": "feasible"'
+# a strip has no closed rim: boundary mode is refused (exit 3), as is a negative kappa
+expect_exit 3 nest "$NF/strip_small.json" --mode boundary -o "$NT/sb.json" --quiet
+expect_output_contains '"code": "invalid_argument"'
+expect_exit 3 nest "$NF/bins_small.json" --mode boundary --kappa -1 -o "$NT/bk.json" --quiet
 # strip (jagua SPP): layout, jagua solution and SVG; both documents certify feasible
 expect_exit 0 nest "$NF/strip_small.json" -o "$NT/s.json" --jagua-out "$NT/s.sol.json" --svg "$NT/s.svg"
 expect_stderr_contains 'placed, U'

@@ -231,6 +231,23 @@ std::vector<Point2> region_vertices(const Region& f) {
   return v;
 }
 
+// One rotation's exact feasible region in `bin` and its bottom-left point under the rule (§1.5):
+// false when the rotation is pruned (`prune_against`: the best candidate so far, bottom-left only)
+// or has no feasible placement. Counts rotations_pruned / rotations_tried.
+bool rotation_region(const Ctx& ctx, Cache& cache, const Bin& bin, size_t item, size_t r,
+                     const std::optional<Candidate>& prune_against, Stats& st, Region& f, Point2& p) {
+  const RotShape& rs = ctx.types[item][r];
+  Polygon sheet;
+  bool is_base = true;
+  if (!clipped_sheet(ctx, bin, rs, prune_against, sheet, is_base)) {
+    ++st.rotations_pruned;
+    return false;
+  }
+  ++st.rotations_tried;
+  if (!feasible_for(ctx, cache, bin, item, r, sheet, is_base, st, f)) return false;
+  return detail::region_lexmin(f, ctx.rule, p);
+}
+
 struct Scored {
   Candidate c;
   detail::BoundaryScore s;
@@ -245,17 +262,9 @@ std::optional<Candidate> best_boundary(const Ctx& ctx, Cache& cache, const Bin& 
   std::optional<Scored> top;
   for (size_t r = 0; r < ctx.types[item].size(); ++r) {
     const RotShape& rs = ctx.types[item][r];
-    Polygon sheet;
-    bool is_base = true;
-    if (!clipped_sheet(ctx, bin, rs, std::nullopt, sheet, is_base)) {
-      ++st.rotations_pruned;
-      continue;
-    }
-    ++st.rotations_tried;
     Region f;
-    if (!feasible_for(ctx, cache, bin, item, r, sheet, is_base, st, f)) continue;
     Point2 p;
-    if (!detail::region_lexmin(f, ctx.rule, p)) continue;
+    if (!rotation_region(ctx, cache, bin, item, r, std::nullopt, st, f, p)) continue;
     const Point2 key{p.x + rs.bb.min.x, p.y + rs.bb.min.y};
     if (!bl || detail::rule_less(ctx.rule, key, bl->key)) bl = Candidate{r, p, key, detail::dimension_at(f, p)};
     for (const Point2& v : region_vertices(f)) {
@@ -289,17 +298,9 @@ std::optional<Candidate> best_in_bin(const Ctx& ctx, Cache& cache, const Bin& bi
   std::optional<Candidate> best;
   for (size_t r = 0; r < ctx.types[item].size(); ++r) {
     const RotShape& rs = ctx.types[item][r];
-    Polygon sheet;
-    bool is_base = true;
-    if (!clipped_sheet(ctx, bin, rs, best, sheet, is_base)) {
-      ++st.rotations_pruned;
-      continue;
-    }
-    ++st.rotations_tried;
     Region f;
-    if (!feasible_for(ctx, cache, bin, item, r, sheet, is_base, st, f)) continue;
     Point2 p;
-    if (!detail::region_lexmin(f, ctx.rule, p)) continue;
+    if (!rotation_region(ctx, cache, bin, item, r, best, st, f, p)) continue;
     // rotations are compared by the placed part's box corner p* + bb.min (frame-independent);
     // ties: the first allowed rotation in input order keeps the place (strictly less replaces)
     const Point2 key{p.x + rs.bb.min.x, p.y + rs.bb.min.y};

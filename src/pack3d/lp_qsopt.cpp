@@ -17,6 +17,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -104,7 +105,7 @@ mpq_QSprob build_problem(std::size_t rows, const Columns& cols, const std::vecto
   if (const char* f = std::getenv("PACKORACLE_TEST_LP_FAULT")) {
     const std::string_view k(f);
     if (k == "abort") std::abort();
-    if (k == "segv") ::raise(SIGSEGV);
+    if (k == "segv") std::signal(SIGSEGV, SIG_DFL), ::raise(SIGSEGV);  // default action: ASan's handler would exit 86
     if (k == "exit") _exit(9);
     if (k == "garbage") put(fd, "optimal 1/0x 7\n"), _exit(0);
     if (k == "truncated") put(fd, "optimal 0 3 1 2\n"), _exit(0);

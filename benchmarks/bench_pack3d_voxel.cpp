@@ -5,7 +5,9 @@
 //   epfl60 : the 60 EPFL ex19 stones (../shared/data/stones3d/epfl_stonepacking3d_ex19), floor W × W cm
 //            (default 40).
 // Container height 100 (ETH, m) / 400 (EPFL, cm): never reached. Prints phases, ρ_honest, ρ_bbox, the
-// certify3d verdict and the relaxation rounds.
+// certify3d verdict and the relaxation rounds; then, in the same run on the same scene, the fast peer
+// (issue #11 §Benchmarks): the sampled heightmap packer (`pack3d heightmap --sampled`, pitch = the
+// voxel size, same orientations) judged by certify3d, with its time, ρ and overlap count.
 //
 // Usage: bench_pack3d_voxel --set eth16|eth30|eth60|epfl60 --voxel V [--floor W] [--orientations identity|z|all]
 //                           [--occupancy closed|open] [--no-settle] [--data DIR]
@@ -18,6 +20,7 @@
 
 #include "benchmarks/stack_scene.hpp"
 #include "packoracle/mesh_check.hpp"
+#include "packoracle/pack3d_heightmap.hpp"
 #include "packoracle/pack3d_voxel.hpp"
 
 using namespace packoracle;
@@ -94,5 +97,24 @@ int main(int argc, char** argv) {
   std::cout << "used_height " << to_double(m.used_height) << " rho_honest " << (m.rho_honest ? to_double(*m.rho_honest) : 0.0)
             << " rho_bbox " << (m.rho_bbox ? to_double(*m.rho_bbox) : 0.0) << "\n";
   std::cout << "time load " << load << " s, pack+relax+settle+certify " << pack << " s\n";
+
+  HeightmapPackOptions ho;  // the fast peer, same scene, same run
+  ho.pitch = o.voxel;
+  ho.turns = o.turns;
+  ho.profile = ProfileModel::sampled;
+  const auto t3 = Clock::now();
+  const HeightmapPackResult hr = pack3d_heightmap(scene, ho);
+  const auto t4 = Clock::now();
+  Certify3dOptions co;
+  co.jobs = 2;
+  const Certify3dReport hc = certify3d(hr.scene, co);
+  const auto t5 = Clock::now();
+  const Metrics& hm = hc.metrics;
+  std::cout << "peer sampled heightmap (pitch " << voxel << "): placed " << hr.placed.size() << "/" << count << " certify3d "
+            << (hc.feasible ? "feasible" : "infeasible") << " overlapping pairs " << hc.counts.overlapping_pairs << " rho_honest "
+            << (hm.rho_honest ? to_double(*hm.rho_honest) : 0.0) << " rho_bbox " << (hm.rho_bbox ? to_double(*hm.rho_bbox) : 0.0)
+            << " time pack " << std::chrono::duration<double>(t4 - t3).count() << " s + certify "
+            << std::chrono::duration<double>(t5 - t4).count() << " s; voxel / peer pack time "
+            << pack / std::chrono::duration<double>(t4 - t3).count() << "\n";
   return 0;
 }

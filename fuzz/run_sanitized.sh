@@ -19,6 +19,9 @@ reports() {  # prints every report and fails if there was one
   local n=0 f
   for f in "$logs"/asan* "$logs"/ubsan*; do
     [ -e "$f" ] || continue
+    # a file holding only the symbolizer's "buffer too small" warnings (libFuzzer symbolizing a new
+    # function's long C++ name) is not a report; anything else in it is
+    grep -qv '^==[0-9]*==WARNING: Symbolizer buffer too small$' "$f" || continue
     n=$((n + 1)); echo "=== sanitizer report: $(basename "$f")"; head -c 20000 "$f"
   done
   [ "$n" -eq 0 ] || { echo "run_sanitized.sh: $n sanitizer report(s)"; return 1; }

@@ -12,6 +12,7 @@
 #include "packoracle/pack3d_heightmap.hpp"
 #include "packoracle/settle_json.hpp"
 #include "tests/test_support.hpp"
+#include "tests/geom3d/box_mesh.hpp"
 
 using namespace packoracle;
 using packoracle::test::Q;
@@ -20,14 +21,6 @@ namespace {
 
 std::string q(const Rational& x) { return to_string(x); }
 
-// closed box [a, b] (12 outward triangles)
-Mesh box_mesh(const Point3& a, const Point3& b) {
-  Mesh m;
-  for (int k = 0; k < 8; ++k) m.vertices.push_back({k & 1 ? b.x : a.x, k & 2 ? b.y : a.y, k & 4 ? b.z : a.z});
-  m.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
 
 // tetrahedron o, o + (s,0,0), o + (0,s,0), o + (0,0,s)
 Mesh tetra_mesh(const Point3& o, const Rational& s) {
@@ -93,7 +86,7 @@ Box3 B(const char* x0, const char* y0, const char* z0, const char* x1, const cha
 }  // namespace
 
 TEST_CASE("pack3d heightmap: exact profile of a cube (hand values)", "[pack3d]") {
-  const OrientedProfile p = oriented_profile(box_mesh({1, 2, 3}, {2, 3, 4}), identity(), Q("1/2"), ProfileModel::exact);
+  const OrientedProfile p = oriented_profile(test::box_mesh({1, 2, 3}, {2, 3, 4}), identity(), Q("1/2"), ProfileModel::exact);
   CHECK(q(p.shift.x) == "-1");
   CHECK(q(p.shift.y) == "-2");
   const auto c = cells_of(p);
@@ -116,7 +109,7 @@ TEST_CASE("pack3d heightmap: exact profile of a cube rotated about x (hand value
   // y += 3/5, A (3/5, 0), B (7/5, 3/5), C (4/5, 7/5), D (0, 4/5). Lower boundary D-A-B, upper D-C-B.
   // Over y ∈ [0, 1/2]: min at y = 1/2 on DA (4/5 − 2/3 = 2/15), max at y = 1/2 on DC (4/5 + 3/8);
   // [1/2, 1]: A (0) and C (7/5); [1, 3/2]: at y = 1 on AB (3/4 · 2/5) and on CB (7/5 − 4/3 · 1/5).
-  const auto c = cells_of(oriented_profile(box_mesh({0, 0, 0}, {1, 1, 1}), quaternion_pose(3, 1, 0, 0), Q("1/2"), ProfileModel::exact));
+  const auto c = cells_of(oriented_profile(test::box_mesh({0, 0, 0}, {1, 1, 1}), quaternion_pose(3, 1, 0, 0), Q("1/2"), ProfileModel::exact));
   CHECK(c.size() == 6);
   for (long i = 0; i < 2; ++i) {
     CHECK(c.at({i, 0}) == std::make_pair(std::string("2/15"), std::string("47/40")));
@@ -148,7 +141,7 @@ TEST_CASE("pack3d heightmap: a void under an overhang is filled only by the inte
   // lid is at 2); the interval model reuses the void.
   const Mesh arch = xz_prism({{0, 0}, {1, 0}, {1, 1}, {4, 1}, {4, 0}, {5, 0}, {5, 2}, {0, 2}}, 0, 1,
                              {{0, 1, 2}, {0, 2, 7}, {2, 3, 7}, {3, 6, 7}, {3, 4, 5}, {3, 5, 6}});
-  const Scene s = make_scene(B("0", "0", "0", "5", "1", "2"), {arch, box_mesh({0, 0, 0}, {1, 1, 1})});
+  const Scene s = make_scene(B("0", "0", "0", "5", "1", "2"), {arch, test::box_mesh({0, 0, 0}, {1, 1, 1})});
   HeightmapPackOptions o;
   o.pitch = 1;
   const HeightmapPackResult r = pack3d_heightmap(s, o);
@@ -191,7 +184,7 @@ TEST_CASE("pack3d heightmap: --sampled overlaps where the exact profile does not
   // (1,0) it is z = 2, Σ (3 − H) = 27 − 13/3: (1,1) wins. The slab [1,4]²×[4/3,7/3] then cuts the
   // simplex x', y', z' ≥ 0, x' + y' + z' ≤ 2/3: overlap volume (2/3)³/6 = 4/81.
   // Exact: (1,1) has T = 2, 1, 1 → z = 2, raise 27 − 4 = 23 < 26 at (1,0): no overlap.
-  const Scene s = make_scene(B("0", "0", "0", "4", "4", "4"), {tetra_mesh({0, 0, 0}, 4), box_mesh({0, 0, 0}, {3, 3, 1})});
+  const Scene s = make_scene(B("0", "0", "0", "4", "4", "4"), {tetra_mesh({0, 0, 0}, 4), test::box_mesh({0, 0, 0}, {3, 3, 1})});
   HeightmapPackOptions o;
   o.pitch = 1;
   o.profile = ProfileModel::sampled;
@@ -216,8 +209,8 @@ TEST_CASE("pack3d heightmap: --sampled overlaps where the exact profile does not
 
 TEST_CASE("pack3d heightmap: no room is reported, seed only breaks ties", "[pack3d]") {
   const Scene s = make_scene(B("0", "0", "0", "2", "2", "1"),
-                             {box_mesh({0, 0, 0}, {1, 1, 1}), box_mesh({0, 0, 0}, {1, 1, 1}), box_mesh({0, 0, 0}, {1, 1, 1}),
-                              box_mesh({0, 0, 0}, {1, 1, 1}), box_mesh({0, 0, 0}, {1, 1, 1})});
+                             {test::box_mesh({0, 0, 0}, {1, 1, 1}), test::box_mesh({0, 0, 0}, {1, 1, 1}), test::box_mesh({0, 0, 0}, {1, 1, 1}),
+                              test::box_mesh({0, 0, 0}, {1, 1, 1}), test::box_mesh({0, 0, 0}, {1, 1, 1})});
   HeightmapPackOptions o;
   o.pitch = 1;
   o.w_c = 0;  // every anchor ties: the seed decides
@@ -240,7 +233,7 @@ TEST_CASE("pack3d heightmap: no room is reported, seed only breaks ties", "[pack
 }
 
 TEST_CASE("pack3d heightmap: invalid options and containers are typed errors", "[pack3d]") {
-  Scene s = make_scene(B("0", "0", "0", "2", "2", "1"), {box_mesh({0, 0, 0}, {1, 1, 1})});
+  Scene s = make_scene(B("0", "0", "0", "2", "2", "1"), {test::box_mesh({0, 0, 0}, {1, 1, 1})});
   HeightmapPackOptions o;
   o.pitch = 0;
   CHECK_THROWS_AS(pack3d_heightmap(s, o), Error);
@@ -270,7 +263,7 @@ Mesh random_solid() {
   const Rational x = *small_rational(), y = *small_rational(), z = *small_rational();
   const Point3 o{*small_rational() - 1, *small_rational(), *small_rational() + Rational(1, 3)};
   if (tetra) return tetra_mesh(o, x);
-  return box_mesh(o, {o.x + x, o.y + y, o.z + z});
+  return test::box_mesh(o, {o.x + x, o.y + y, o.z + z});
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "packoracle/pack3d_voxel.hpp"
 #include "packoracle/pack3d_voxel_json.hpp"
 #include "tests/test_support.hpp"
+#include "tests/geom3d/box_mesh.hpp"
 
 using namespace packoracle;
 using packoracle::test::Q;
@@ -29,13 +30,6 @@ Mesh tetra(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   return m;
 }
 
-Mesh box_mesh(const Point3& lo, const Point3& hi) {
-  Mesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  m.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
 
 Pose identity_pose() {
   Pose p;
@@ -163,7 +157,7 @@ TEST_CASE("voxel: occupancy of tetrahedra equals the exact box ∩ P vertex orac
 }
 
 TEST_CASE("voxel: hand counts of a unit cube (closed model pads touching voxels, open does not)", "[pack3d_voxel]") {
-  const Mesh c = box_mesh({0, 0, 0}, {1, 1, 1});
+  const Mesh c = test::box_mesh({0, 0, 0}, {1, 1, 1});
   const auto hs = halfspaces(c);
   auto in = [&](const Point3& p) { return side_convex(hs, p); };
   CHECK(voxelize_solid(c, {0, 0, 0}, 1, VoxelOccupancy::closed, in).count() == 27);  // {-1,0,1}³
@@ -171,7 +165,7 @@ TEST_CASE("voxel: hand counts of a unit cube (closed model pads touching voxels,
   CHECK(voxelize_solid(c, {0, 0, 0}, R(1, 2), VoxelOccupancy::open, in).count() == 8);
   CHECK(voxelize_solid(c, {0, 0, 0}, R(1, 2), VoxelOccupancy::closed, in).count() == 64);  // {-1..2}³
   // a big cube at v = 1/4: the interior voxels come from the point-in-solid components
-  const Mesh big = box_mesh({R(1, 8), R(1, 8), R(1, 8)}, {R(15, 8), R(15, 8), R(15, 8)});
+  const Mesh big = test::box_mesh({R(1, 8), R(1, 8), R(1, 8)}, {R(15, 8), R(15, 8), R(15, 8)});
   const auto hb = halfspaces(big);
   CHECK(voxelize_solid(big, {0, 0, 0}, R(1, 4), VoxelOccupancy::open, [&](const Point3& p) { return side_convex(hb, p); }).count() ==
         8 * 8 * 8);
@@ -276,8 +270,8 @@ TEST_CASE("voxel §2.4: relaxation moves a stone down a second time (hand-built)
 
 TEST_CASE("voxel: a void under an overhang is filled (a heightmap would stack on top)", "[pack3d_voxel]") {
   // container 3 × 1 × 10; pillar P (1×1×2), slab S (3×1×1), cube C; input order
-  const Scene s = scene_of({{0, 0, 0}, {3, 1, 10}}, {box_mesh({0, 0, 0}, {1, 1, 2}), box_mesh({5, 5, 5}, {8, 6, 6}),
-                                                    box_mesh({R(1, 3), 0, 0}, {R(4, 3), 1, 1})});
+  const Scene s = scene_of({{0, 0, 0}, {3, 1, 10}}, {test::box_mesh({0, 0, 0}, {1, 1, 2}), test::box_mesh({5, 5, 5}, {8, 6, 6}),
+                                                    test::box_mesh({R(1, 3), 0, 0}, {R(4, 3), 1, 1})});
   VoxelPackOptions o;
   o.voxel = 1;
   o.turns = AxisTurns::identity;
@@ -299,7 +293,7 @@ TEST_CASE("voxel: a void under an overhang is filled (a heightmap would stack on
 }
 
 TEST_CASE("voxel: typed errors", "[pack3d_voxel]") {
-  Scene s = scene_of({{0, 0, 0}, {3, 3, 3}}, {box_mesh({0, 0, 0}, {1, 1, 1})});
+  Scene s = scene_of({{0, 0, 0}, {3, 3, 3}}, {test::box_mesh({0, 0, 0}, {1, 1, 1})});
   VoxelPackOptions o;
   o.voxel = 0;
   CHECK_THROWS_AS(pack3d_voxel(s, o), Error);
@@ -329,7 +323,7 @@ TEST_CASE("voxel properties: every packed scene certifies; reruns are byte-ident
       const Point3 lo{num(-3, 3), num(-3, 3), num(-3, 3)};
       if (*rc::gen::arbitrary<bool>()) {
         const Point3 hi{lo.x + num(1, 3), lo.y + num(1, 3), lo.z + num(1, 3)};
-        ms.push_back(box_mesh(lo, hi));
+        ms.push_back(test::box_mesh(lo, hi));
       } else {
         Mesh t = tetra(lo, {lo.x + num(1, 3), lo.y, lo.z}, {lo.x, lo.y + num(1, 3), lo.z}, {lo.x + num(0, 1), lo.y + num(0, 1), lo.z + num(1, 3)});
         ms.push_back(t);

@@ -10,6 +10,7 @@
 #include "packoracle/proxy_json.hpp"
 #include "src/pack3d/solid_ops.hpp"
 #include "tests/test_support.hpp"
+#include "tests/geom3d/box_mesh.hpp"
 
 using namespace packoracle;
 using packoracle::test::fixture;
@@ -17,15 +18,6 @@ using packoracle::test::fixture;
 namespace {
 Mesh fx(const std::string& name) { return read_mesh(fixture("geom3d/" + name)); }
 std::string q(const Rational& x) { return to_string(x); }
-// axis-aligned box as a closed outward mesh
-Mesh box(const Point3& lo, const Point3& hi) {
-  Mesh m;
-  for (int k = 0; k < 8; ++k)
-    m.vertices.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
-  m.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
 }  // namespace
 
 TEST_CASE("proxy: two boxes covering 3/4 of the cube miss exactly 1/4 of its volume", "[proxy]") {
@@ -159,7 +151,7 @@ TEST_CASE("property: union and intersection volumes of random boxes, exact", "[p
     auto ext = []() -> Rational { return Rational(*rc::gen::inRange(1, 9)) / 4; };
     auto bx = [&] {
       const Point3 lo{coord(), coord(), coord()};
-      return box(lo, {lo.x + ext(), lo.y + ext(), lo.z + ext()});
+      return test::box_mesh(lo, {lo.x + ext(), lo.y + ext(), lo.z + ext()});
     };
     const Mesh a = bx(), b = bx();
     if (std::getenv("PACKORACLE_TRACE"))

@@ -23,6 +23,7 @@ check() {  # check NAME RESPONSE-LINE WANT-FILE WANT-RC
 }
 # stdin mode: a coprocess; one request at a time (--jobs 1: in order)
 coproc SRV { "$BIN" serve --jobs 1 2>/dev/null; }
+srv_pid=$SRV_PID  # bash unsets SRV_PID as soon as the coprocess has ended (a race with the wait below)
 printf '%s\n' "$REQ1" "not json" "$REQ2" "$REQ3" >&"${SRV[1]}"
 read -r L1 <&"${SRV[0]}"; read -r L2 <&"${SRV[0]}"; read -r L3 <&"${SRV[0]}"; read -r L4 <&"${SRV[0]}"
 check "stdin: validate (path)" "$L1" "$W/want1" $rc1
@@ -31,7 +32,7 @@ check "stdin: validate (path)" "$L1" "$W/want1" $rc1
 check "stdin: nfp (paths)" "$L3" "$W/want2" $rc2
 check "stdin: validate (inline, named shape.json like the CLI run)" "$L4" "$W/want3" $rc3
 exec {SRV[1]}>&-
-wait "$SRV_PID"; [ $? -eq 0 ] && ok "stdin: server exits 0 at end of input" || bad "stdin: server exit"
+wait "$srv_pid"; [ $? -eq 0 ] && ok "stdin: server exits 0 at end of input" || bad "stdin: server exit"
 # TCP mode through bash's /dev/tcp
 "$BIN" serve --listen 127.0.0.1:0 --jobs 2 2> "$W/srv.err" & SPID=$!
 for _ in $(seq 600); do grep -q listening "$W/srv.err" && break; sleep 0.1; done  # up to 60 s: the loaded CI machine

@@ -3,7 +3,8 @@
 // Number model: exact rationals in and out. Results are REGULAR closed sets: lower-dimensional
 // pieces (a shared edge, a touching point) are dropped by definition — the NFP / feasible-set code
 // recovers those separately (§1.4). Result polygons have an outer ring CCW and holes CW, sorted
-// canonically; a hole may touch its outer ring at a vertex (CGAL's convention).
+// canonically. Every ring is simple (visits each vertex once): two parts pinched at a vertex are
+// two polygons; a hole may touch its outer ring or another hole at a vertex.
 #pragma once
 #include <vector>
 

@@ -7,6 +7,7 @@
 
 #include "packoracle/booleans.hpp"
 #include "src/geom2d/cgal_convert.hpp"
+#include "src/geom2d/internal.hpp"
 #include "packoracle/resource_limits.hpp"
 
 namespace packoracle {
@@ -21,19 +22,19 @@ std::vector<Polygon> to_polygons(const PolygonSet& set) {
   set.polygons_with_holes(std::back_inserter(parts));
   std::vector<Polygon> out;
   out.reserve(parts.size());
-  for (const auto& p : parts) {
-    Polygon q = cgal::from_cgal(p);
-    // canonical start: bottom-left vertex of each ring
-    auto canon = [](Ring& r) {
-      std::rotate(r.begin(), std::min_element(r.begin(), r.end(), [](const Point2& a, const Point2& b) {
-        return bottom_left_less(a, b);
-      }), r.end());
-    };
-    canon(q.outer);
-    for (Ring& h : q.holes) canon(h);
-    std::sort(q.holes.begin(), q.holes.end(), [](const Ring& a, const Ring& b) { return bottom_left_less(a[0], b[0]); });
-    out.push_back(std::move(q));
-  }
+  // canonical start: bottom-left vertex of each ring
+  auto canon = [](Ring& r) {
+    std::rotate(r.begin(), std::min_element(r.begin(), r.end(), [](const Point2& a, const Point2& b) {
+      return bottom_left_less(a, b);
+    }), r.end());
+  };
+  for (const auto& p : parts)
+    for (Polygon& q : detail::split_pinched(cgal::from_cgal(p))) {  // CGAL's outer ring may pinch
+      canon(q.outer);
+      for (Ring& h : q.holes) canon(h);
+      std::sort(q.holes.begin(), q.holes.end(), [](const Ring& a, const Ring& b) { return bottom_left_less(a[0], b[0]); });
+      out.push_back(std::move(q));
+    }
   std::sort(out.begin(), out.end(), [](const Polygon& a, const Polygon& b) { return bottom_left_less(a.outer[0], b.outer[0]); });
   return out;
 }

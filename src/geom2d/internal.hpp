@@ -25,5 +25,9 @@ std::vector<Rational> crossings_at(const Polygon& p, const Rational& y0);
 std::vector<Rational> vertex_ys(const Polygon& p);
 // A point strictly inside a simple ring (= packoracle::interior_point of the ring as a polygon).
 Point2 interior_point(const Ring& ring);
+// The same closed set with every ring simple: a ring visiting a vertex twice is cut there into
+// its loops; pinched outer loops become separate faces, holes go to the smallest outer loop
+// around them (CGAL's Boolean output may pinch; the arrangement path never does).
+std::vector<Polygon> split_pinched(const Polygon& p);
 
 }  // namespace packoracle::detail

@@ -6,6 +6,7 @@
 
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
+#include "src/geom2d/internal.hpp"
 
 namespace packoracle {
 
@@ -191,3 +192,59 @@ Polygon reflected(const Polygon& p) {
 }
 
 }  // namespace packoracle
+
+// ---- simple rings from weakly simple ones (issue #14, fresh-seed failure 275682422) ------------
+namespace packoracle::detail {
+namespace {
+// The loops between consecutive visits of any vertex the ring visits more than once; zero-area
+// loops (antennas) carry no area and are dropped.
+void split_ring_at_repeats(Ring r, std::vector<Ring>& out) {
+  std::vector<size_t> idx(r.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](size_t i, size_t j) {
+    return lex_less(r[i], r[j]) || (r[i] == r[j] && i < j);
+  });
+  for (size_t k = 0; k + 1 < idx.size(); ++k) {
+    if (r[idx[k]] != r[idx[k + 1]]) continue;
+    const size_t i = idx[k], j = idx[k + 1];  // consecutive visits of one point
+    Ring inner(r.begin() + i, r.begin() + j), rest(r.begin() + j, r.end());
+    rest.insert(rest.end(), r.begin(), r.begin() + i);
+    split_ring_at_repeats(std::move(inner), out);
+    split_ring_at_repeats(std::move(rest), out);
+    return;
+  }
+  if (r.size() >= 3 && sgn(twice_signed_area(r)) != 0) out.push_back(std::move(r));
+}
+}  // namespace
+
+std::vector<Polygon> split_pinched(const Polygon& p) {
+  std::vector<Ring> loops;
+  split_ring_at_repeats(p.outer, loops);
+  for (const Ring& h : p.holes) split_ring_at_repeats(h, loops);
+  if (loops.size() == 1 + p.holes.size() && sgn(twice_signed_area(loops[0])) > 0) return {p};
+  std::vector<Polygon> faces;
+  std::vector<Rational> areas;
+  std::vector<Ring> holes;
+  for (Ring& l : loops) {
+    const Rational a = twice_signed_area(l);
+    if (sgn(a) > 0) {
+      faces.push_back(Polygon{std::move(l), {}});
+      areas.push_back(a);
+    } else {
+      holes.push_back(std::move(l));
+    }
+  }
+  // A hole belongs to the smallest outer loop around it; the midpoint of one of its edges is off
+  // every other ring (a regular set has no two rings sharing an edge).
+  for (Ring& h : holes) {
+    const Point2 mid{(h[0].x + h[1].x) / 2, (h[0].y + h[1].y) / 2};
+    size_t best = faces.size();
+    for (size_t f = 0; f < faces.size(); ++f)
+      if (locate(mid, faces[f].outer) != Location::outside && (best == faces.size() || areas[f] < areas[best])) best = f;
+    if (best == faces.size()) throw Error(ErrorCode::internal, "split_pinched: a hole outside every outer ring");
+    faces[best].holes.push_back(std::move(h));
+  }
+  return faces;
+}
+
+}  // namespace packoracle::detail

@@ -603,22 +603,35 @@ void verify_clearance_vertices(const FeasibleProblem& problem, const Region& reg
 
 namespace {
 // Drops straight-through vertices (prev, v, next collinear): the point set is unchanged, and the
-// Boolean and the arrangement paths then print the same rings.
-void drop_straight_vertices(Ring& r) {
+// Boolean and the arrangement paths then print the same rings. A vertex where another ring of the
+// face touches stays (dropping it would leave that ring touching an edge's interior).
+void drop_straight_vertices(Ring& r, const std::vector<Point2>& shared) {
   Ring out;
   for (size_t i = 0; i < r.size(); ++i) {
     const Point2& a = r[(i + r.size() - 1) % r.size()];
     const Point2& c = r[(i + 1) % r.size()];
-    if (orientation(a, r[i], c) != 0) out.push_back(r[i]);
+    if (orientation(a, r[i], c) != 0 || std::binary_search(shared.begin(), shared.end(), r[i], lex_less)) out.push_back(r[i]);
   }
   if (out.size() >= 3) r = std::move(out);
+}
+// The vertices that two rings of p share (each ring is simple, so a repeat is a touching point).
+std::vector<Point2> shared_vertices(const Polygon& p) {
+  if (p.holes.empty()) return {};
+  std::vector<Point2> all(p.outer);
+  for (const Ring& h : p.holes) all.insert(all.end(), h.begin(), h.end());
+  std::sort(all.begin(), all.end(), lex_less);
+  std::vector<Point2> shared;
+  for (size_t i = 0; i + 1 < all.size(); ++i)
+    if (all[i] == all[i + 1] && (shared.empty() || shared.back() != all[i])) shared.push_back(all[i]);
+  return shared;
 }
 }  // namespace
 
 void finish_region(Region& r) {
   for (Polygon& f : r.faces) {
-    drop_straight_vertices(f.outer);
-    for (Ring& h : f.holes) drop_straight_vertices(h);
+    const std::vector<Point2> shared = shared_vertices(f);
+    drop_straight_vertices(f.outer, shared);
+    for (Ring& h : f.holes) drop_straight_vertices(h, shared);
   }
   r.edges = merge_collinear(r.edges);
   std::vector<Point2> pts;

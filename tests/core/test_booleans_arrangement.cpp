@@ -32,6 +32,26 @@ TEST_CASE("union and difference keep exact areas", "[booleans]") {
   CHECK(difference({rect(0, 0, 1, 1)}, {rect(0, 0, 1, 1)}).empty());
 }
 
+// Every result ring is simple (booleans.hpp): by hand, a 4×4 square minus two 2×2 corner squares
+// meeting at (2,2) leaves two squares pinched at (2,2); a frame whose two holes touch at (2,2)
+// keeps two holes. Each result must pass make_polygon, and the vertex (2,2) appears once per ring.
+TEST_CASE("Boolean results have simple rings: pinched parts are separate polygons", "[booleans]") {
+  auto visits = [](const Ring& r, const Point2& p) { return std::count(r.begin(), r.end(), p); };
+  const auto pinched = difference({rect(0, 0, 4, 4)}, {rect(2, 0, 4, 2), rect(0, 2, 2, 4)});
+  REQUIRE(pinched.size() == 2);
+  for (const Polygon& q : pinched) {
+    CHECK(area(q) == 4);
+    CHECK(q.holes.empty());
+    CHECK(visits(q.outer, P(2, 2)) == 1);
+    CHECK_NOTHROW(make_polygon(q.outer, q.holes));
+  }
+  const auto frame = difference({rect(0, 0, 4, 4)}, {rect(1, 1, 2, 2), rect(2, 2, 3, 3)});
+  REQUIRE(frame.size() == 1);
+  CHECK(area(frame[0]) == 14);
+  REQUIRE(frame[0].holes.size() == 2);
+  for (const Ring& h : frame[0].holes) CHECK(visits(h, P(2, 2)) == 1);
+}
+
 TEST_CASE("classify_arrangement keeps faces, segments and points", "[arrangement]") {
   const Polygon a = rect(0, 0, 1, 1), b = rect(1, 0, 2, 1);
   std::vector<Segment2> segs;

@@ -423,3 +423,32 @@ TEST_CASE("feasible: slot and pocket at tiny and non-dyadic scales", "[feasible]
           scaled(expected({rect(0, 4, 8, 8)}, {}, {P(4, 0)}), k), scaled_pt(P(4, 0), k), 0);
   }
 }
+
+// Fresh-seed CI failure (RC seed 275682422, shrunk): the Boolean difference returns one face whose
+// outer ring passes twice through C = (539/4608, ·) — two faces pinched at C. finish_region dropped
+// the second visit of C as a straight vertex (F, C, G are collinear), leaving C on the edge F→G: a
+// ring that touches itself, which the reference (two faces sharing the vertex C) and CGAL's
+// difference disagreed on. By hand: the pinched point set is the two simple faces meeting at C.
+TEST_CASE("feasible: a face pinched at a vertex is two faces, not a self-touching ring", "[feasible][kernel]") {
+  const Rational d60 = Rational(1) / Rational(mpz_class(1) << 60);
+  auto q = [](long n, long d) { return Q((std::to_string(n) + "/" + std::to_string(d)).c_str()); };
+  auto big = [&](const char* n) -> Rational { return Rational(mpz_class(n)) * d60; };
+  const Polygon sheet = make_polygon({{q(3, 1024), q(15, 1024)}, {q(9, 1024), q(3, 1024)}, {q(15, 1024), 0}, {q(3, 512), q(15, 1024)}}, {});
+  const Polygon moving = make_polygon({{q(-1, 9), big("1152921504606847")}, {q(-997, 9216), big("1152921504606847")},
+                                       {q(-1, 9), big("4530621225134719")}}, {});
+  const Polygon obstacle = make_polygon({{q(9, 1024), q(9, 1024)}, {q(3, 256), q(9, 1024)}, {q(3, 256), q(3, 256)}, {q(9, 1024), q(3, 256)}}, {});
+  const FeasibleProblem pr = problem(sheet, {obstacle}, moving);
+  const FeasibleResult fast = feasible_set(pr), ref = feasible_set_reference(pr);
+  INFO("sheet " << str(Region{{sheet}, {}, {}}) << "\nmoving " << str(Region{{moving}, {}, {}}) << "\nobstacle " << str(Region{{obstacle}, {}, {}}));
+  INFO("fast " << str(fast.feasible) << "\nref  " << str(ref.feasible));
+  const Point2 c{q(539, 4608), big("8980177656976769")};
+  for (const FeasibleResult* r : {&fast, &ref}) {
+    REQUIRE(r->feasible.faces.size() == 2);
+    for (const Polygon& f : r->feasible.faces) {
+      CHECK_NOTHROW(make_polygon(f.outer, f.holes));  // each face is a simple polygon
+      CHECK(std::count(f.outer.begin(), f.outer.end(), c) == 1);
+    }
+  }
+  CHECK(same_region(fast.feasible, ref.feasible));
+  CHECK(str(fast.feasible) == str(ref.feasible));
+}

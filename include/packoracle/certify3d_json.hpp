@@ -11,6 +11,9 @@ namespace packoracle {
 
 // The output document of `packoracle certify3d` (key order is part of the contract).
 OrderedJson to_json(const Certify3dReport& r);
+// The certify3d summary the 3D packers embed in their reports (docs/pack3d.md): verdict, feasible,
+// counts, overlaps with exact volumes, outside stones, used height, volume sum, ρ_honest, ρ_bbox.
+OrderedJson certify3d_summary_json(const Certify3dReport& r);
 // The `--format text` summary.
 std::string to_text(const Certify3dReport& r);
 

@@ -106,4 +106,46 @@ OrderedJson to_json(const Certify3dReport& r) {
   return doc;
 }
 
+// The summary both 3D packers embed (issue #11 follow-up: one writer for both reports).
+OrderedJson certify3d_summary_json(const Certify3dReport& r) {
+  OrderedJson o = OrderedJson::object();
+  o["verdict"] = r.feasible ? "feasible" : "infeasible";
+  o["feasible"] = r.feasible;
+  o["stones"] = r.counts.stones;
+  o["pairs_checked"] = r.counts.pairs_checked;
+  o["overlapping_pairs"] = r.counts.overlapping_pairs;
+  o["touching_pairs"] = r.counts.touching_pairs;
+  o["outside"] = r.counts.outside;
+  o["invalid"] = r.counts.invalid;
+  Rational total = 0;
+  OrderedJson overlaps = OrderedJson::array();
+  for (const PairResult& p : r.pairs) {
+    if (p.relation != PairRelation::overlap) continue;
+    total += p.intersection_volume;
+    OrderedJson e = OrderedJson::object();
+    e["a"] = id_json(r.stones[p.a]);
+    e["b"] = id_json(r.stones[p.b]);
+    e["volume"] = to_json(p.intersection_volume);
+    e["volume_double"] = to_double(p.intersection_volume);
+    overlaps.push_back(std::move(e));
+  }
+  o["overlap_volume"] = to_json(total);
+  o["overlap_volume_double"] = to_double(total);
+  o["overlaps"] = std::move(overlaps);
+  OrderedJson outside = OrderedJson::array();
+  for (const StoneResult& s : r.stones)
+    if (!s.inside) outside.push_back(id_json(s));
+  o["outside_stones"] = std::move(outside);
+  const Metrics& m = r.metrics;
+  o["used_height"] = to_json(m.used_height);
+  o["used_height_double"] = to_double(m.used_height);
+  o["volume_sum"] = to_json(m.volume_sum);
+  o["volume_sum_double"] = to_double(m.volume_sum);
+  o["rho_honest"] = opt_rational(m.rho_honest);
+  o["rho_honest_double"] = opt_double(m.rho_honest);
+  o["rho_bbox"] = opt_rational(m.rho_bbox);
+  o["rho_bbox_double"] = opt_double(m.rho_bbox);
+  return o;
+}
+
 }  // namespace packoracle

@@ -1,6 +1,7 @@
 // HeightmapPackResult + its certify3d report -> JSON (issue #11; keys in docs/pack3d.md).
 #include "packoracle/pack3d_heightmap_json.hpp"
 
+#include "packoracle/certify3d_json.hpp"
 #include "packoracle/scene3d_json.hpp"
 
 namespace packoracle {
@@ -32,35 +33,6 @@ OrderedJson orientation_json(const Pose& p, std::size_t index) {
   OrderedJson rows = OrderedJson::array();
   for (const auto& row : p.rotation) rows.push_back(OrderedJson::array({to_json(row[0]), to_json(row[1]), to_json(row[2])}));
   o["matrix"] = std::move(rows);
-  return o;
-}
-
-OrderedJson certificate_json(const Certify3dReport& c, const Scene& packed) {
-  OrderedJson o = OrderedJson::object();
-  o["verdict"] = c.feasible ? "feasible" : "infeasible";
-  o["stones"] = c.counts.stones;
-  o["pairs_checked"] = c.counts.pairs_checked;
-  o["overlapping_pairs"] = c.counts.overlapping_pairs;
-  o["touching_pairs"] = c.counts.touching_pairs;
-  o["outside"] = c.counts.outside;
-  o["invalid"] = c.counts.invalid;
-  Rational total = 0;
-  OrderedJson overlaps = OrderedJson::array();
-  for (const PairResult& p : c.pairs) {
-    if (p.relation != PairRelation::overlap) continue;
-    total += p.intersection_volume;
-    OrderedJson e = OrderedJson::object();
-    e["a"] = id_json(packed.stones[p.a]);
-    e["b"] = id_json(packed.stones[p.b]);
-    put_q(e, "volume", p.intersection_volume);
-    overlaps.push_back(std::move(e));
-  }
-  put_q(o, "overlap_volume", total);
-  o["overlaps"] = std::move(overlaps);
-  OrderedJson outside = OrderedJson::array();
-  for (std::size_t i = 0; i < c.stones.size(); ++i)
-    if (!c.stones[i].inside) outside.push_back(id_json(packed.stones[i]));
-  o["outside_stones"] = std::move(outside);
   return o;
 }
 
@@ -110,7 +82,7 @@ OrderedJson to_json(const HeightmapPackResult& r, const Scene& input, const Heig
   put_q(doc, "used_height", cert.metrics.used_height);
   put_opt_q(doc, "rho_honest", cert.metrics.rho_honest);
   put_opt_q(doc, "rho_bbox", cert.metrics.rho_bbox);
-  doc["certify3d"] = certificate_json(cert, r.scene);
+  doc["certify3d"] = certify3d_summary_json(cert);
   return doc;
 }
 

@@ -1,6 +1,7 @@
 // VoxelPackResult -> the `pack3d voxel` report (issue #11; docs/pack3d.md §pack3d voxel).
 #include "packoracle/pack3d_voxel_json.hpp"
 
+#include "packoracle/certify3d_json.hpp"
 #include "packoracle/scene3d_json.hpp"
 
 namespace packoracle {
@@ -87,21 +88,7 @@ OrderedJson to_json(const VoxelPackResult& r) {
   } else {
     doc["settle"] = nullptr;
   }
-  OrderedJson cj = OrderedJson::object();
-  cj["feasible"] = r.certify.feasible;
-  cj["pairs_checked"] = r.certify.counts.pairs_checked;
-  cj["overlapping_pairs"] = r.certify.counts.overlapping_pairs;
-  cj["touching_pairs"] = r.certify.counts.touching_pairs;
-  cj["outside"] = r.certify.counts.outside;
-  const Metrics& m = r.certify.metrics;
-  cj["used_height"] = to_json(m.used_height);
-  cj["used_height_double"] = to_double(m.used_height);
-  cj["volume_sum"] = to_json(m.volume_sum);
-  cj["rho_honest"] = opt_q(m.rho_honest);
-  cj["rho_honest_double"] = opt_d(m.rho_honest);
-  cj["rho_bbox"] = opt_q(m.rho_bbox);
-  cj["rho_bbox_double"] = opt_d(m.rho_bbox);
-  doc["certify3d"] = std::move(cj);
+  doc["certify3d"] = certify3d_summary_json(r.certify);
   doc["time_limit_hit"] = r.time_limit_hit;
   doc["verdict"] = r.time_limit_hit || !r.relaxation.fixpoint || (r.settle && !r.settle->fixpoint) ? "undecided"
                    : r.placed_count() == r.stones.size()                                                ? "all_placed"

@@ -63,21 +63,6 @@ std::map<std::pair<long, long>, std::pair<std::string, std::string>> cells_of(co
   return out;
 }
 
-Scene make_scene(const Box3& box, const std::vector<Mesh>& meshes) {
-  Scene s;
-  s.box = box;
-  for (std::size_t k = 0; k < meshes.size(); ++k) {
-    require_valid_solid(meshes[k], static_cast<long>(k));  // the fixtures themselves are solids
-    s.meshes.push_back(meshes[k]);
-    s.mesh_paths.push_back("m" + std::to_string(k) + ".obj");
-    SceneStone st;
-    st.id = "s" + std::to_string(k);
-    st.mesh_path = st.mesh_text = s.mesh_paths.back();
-    st.mesh_index = k;
-    s.stones.push_back(st);
-  }
-  return s;
-}
 
 Box3 B(const char* x0, const char* y0, const char* z0, const char* x1, const char* y1, const char* z1) {
   return {{Q(x0), Q(y0), Q(z0)}, {Q(x1), Q(y1), Q(z1)}};
@@ -141,7 +126,7 @@ TEST_CASE("pack3d heightmap: a void under an overhang is filled only by the inte
   // lid is at 2); the interval model reuses the void.
   const Mesh arch = xz_prism({{0, 0}, {1, 0}, {1, 1}, {4, 1}, {4, 0}, {5, 0}, {5, 2}, {0, 2}}, 0, 1,
                              {{0, 1, 2}, {0, 2, 7}, {2, 3, 7}, {3, 6, 7}, {3, 4, 5}, {3, 5, 6}});
-  const Scene s = make_scene(B("0", "0", "0", "5", "1", "2"), {arch, test::box_mesh({0, 0, 0}, {1, 1, 1})});
+  const Scene s = test::stones_scene(B("0", "0", "0", "5", "1", "2"), {arch, test::box_mesh({0, 0, 0}, {1, 1, 1})});
   HeightmapPackOptions o;
   o.pitch = 1;
   const HeightmapPackResult r = pack3d_heightmap(s, o);
@@ -184,7 +169,7 @@ TEST_CASE("pack3d heightmap: --sampled overlaps where the exact profile does not
   // (1,0) it is z = 2, Σ (3 − H) = 27 − 13/3: (1,1) wins. The slab [1,4]²×[4/3,7/3] then cuts the
   // simplex x', y', z' ≥ 0, x' + y' + z' ≤ 2/3: overlap volume (2/3)³/6 = 4/81.
   // Exact: (1,1) has T = 2, 1, 1 → z = 2, raise 27 − 4 = 23 < 26 at (1,0): no overlap.
-  const Scene s = make_scene(B("0", "0", "0", "4", "4", "4"), {tetra_mesh({0, 0, 0}, 4), test::box_mesh({0, 0, 0}, {3, 3, 1})});
+  const Scene s = test::stones_scene(B("0", "0", "0", "4", "4", "4"), {tetra_mesh({0, 0, 0}, 4), test::box_mesh({0, 0, 0}, {3, 3, 1})});
   HeightmapPackOptions o;
   o.pitch = 1;
   o.profile = ProfileModel::sampled;
@@ -208,7 +193,7 @@ TEST_CASE("pack3d heightmap: --sampled overlaps where the exact profile does not
 }
 
 TEST_CASE("pack3d heightmap: no room is reported, seed only breaks ties", "[pack3d]") {
-  const Scene s = make_scene(B("0", "0", "0", "2", "2", "1"),
+  const Scene s = test::stones_scene(B("0", "0", "0", "2", "2", "1"),
                              {test::box_mesh({0, 0, 0}, {1, 1, 1}), test::box_mesh({0, 0, 0}, {1, 1, 1}), test::box_mesh({0, 0, 0}, {1, 1, 1}),
                               test::box_mesh({0, 0, 0}, {1, 1, 1}), test::box_mesh({0, 0, 0}, {1, 1, 1})});
   HeightmapPackOptions o;
@@ -233,7 +218,7 @@ TEST_CASE("pack3d heightmap: no room is reported, seed only breaks ties", "[pack
 }
 
 TEST_CASE("pack3d heightmap: invalid options and containers are typed errors", "[pack3d]") {
-  Scene s = make_scene(B("0", "0", "0", "2", "2", "1"), {test::box_mesh({0, 0, 0}, {1, 1, 1})});
+  Scene s = test::stones_scene(B("0", "0", "0", "2", "2", "1"), {test::box_mesh({0, 0, 0}, {1, 1, 1})});
   HeightmapPackOptions o;
   o.pitch = 0;
   CHECK_THROWS_AS(pack3d_heightmap(s, o), Error);
@@ -274,7 +259,7 @@ TEST_CASE("pack3d heightmap: every packed scene certifies feasible; reruns are i
     std::vector<Mesh> ms;
     for (int k = 0; k < n; ++k) ms.push_back(random_solid());
     const Rational side = *rc::gen::element(Rational(2), Rational(5, 2), Rational(7, 3));
-    const Scene s = make_scene({{Rational(-1, 7), Rational(1, 9), 0}, {side, side + Rational(1, 9), side * 2}}, ms);
+    const Scene s = test::stones_scene({{Rational(-1, 7), Rational(1, 9), 0}, {side, side + Rational(1, 9), side * 2}}, ms);
     HeightmapPackOptions o;
     o.pitch = *rc::gen::element(Rational(1, 2), Rational(1, 3), Rational(2, 5));
     o.turns = *rc::gen::element(AxisTurns::identity, AxisTurns::z);

@@ -31,30 +31,6 @@ Mesh tetra(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
 }
 
 
-Pose identity_pose() {
-  Pose p;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) p.rotation[i][j] = i == j ? 1 : 0;
-  p.translation = {0, 0, 0};
-  return p;
-}
-
-Scene scene_of(const Box3& box, const std::vector<Mesh>& meshes) {
-  Scene s;
-  s.box = box;
-  for (std::size_t i = 0; i < meshes.size(); ++i) {
-    s.meshes.push_back(meshes[i]);
-    s.mesh_paths.push_back("m" + std::to_string(i) + ".off");
-    SceneStone st;
-    st.id = "s" + std::to_string(i);
-    st.mesh_path = st.mesh_text = s.mesh_paths.back();
-    st.mesh_index = i;
-    st.pose = identity_pose();
-    st.placed = meshes[i];
-    s.stones.push_back(st);
-  }
-  return s;
-}
 
 // Halfspaces n·x ≤ d of a convex outward mesh (one per face).
 struct Half {
@@ -270,7 +246,7 @@ TEST_CASE("voxel §2.4: relaxation moves a stone down a second time (hand-built)
 
 TEST_CASE("voxel: a void under an overhang is filled (a heightmap would stack on top)", "[pack3d_voxel]") {
   // container 3 × 1 × 10; pillar P (1×1×2), slab S (3×1×1), cube C; input order
-  const Scene s = scene_of({{0, 0, 0}, {3, 1, 10}}, {test::box_mesh({0, 0, 0}, {1, 1, 2}), test::box_mesh({5, 5, 5}, {8, 6, 6}),
+  const Scene s = test::stones_scene({{0, 0, 0}, {3, 1, 10}}, {test::box_mesh({0, 0, 0}, {1, 1, 2}), test::box_mesh({5, 5, 5}, {8, 6, 6}),
                                                     test::box_mesh({R(1, 3), 0, 0}, {R(4, 3), 1, 1})});
   VoxelPackOptions o;
   o.voxel = 1;
@@ -293,7 +269,7 @@ TEST_CASE("voxel: a void under an overhang is filled (a heightmap would stack on
 }
 
 TEST_CASE("voxel: typed errors", "[pack3d_voxel]") {
-  Scene s = scene_of({{0, 0, 0}, {3, 3, 3}}, {test::box_mesh({0, 0, 0}, {1, 1, 1})});
+  Scene s = test::stones_scene({{0, 0, 0}, {3, 3, 3}}, {test::box_mesh({0, 0, 0}, {1, 1, 1})});
   VoxelPackOptions o;
   o.voxel = 0;
   CHECK_THROWS_AS(pack3d_voxel(s, o), Error);
@@ -329,7 +305,7 @@ TEST_CASE("voxel properties: every packed scene certifies; reruns are byte-ident
         ms.push_back(t);
       }
     }
-    const Scene s = scene_of({{0, 0, 0}, {num(3, 6), num(3, 6), 20}}, ms);
+    const Scene s = test::stones_scene({{0, 0, 0}, {num(3, 6), num(3, 6), 20}}, ms);
     VoxelPackOptions o;
     o.voxel = R(*rc::gen::inRange(1, 4), *rc::gen::inRange(1, 4));
     o.turns = *rc::gen::arbitrary<bool>() ? AxisTurns::z : AxisTurns::identity;
@@ -347,7 +323,7 @@ TEST_CASE("voxel properties: every packed scene certifies; reruns are byte-ident
 TEST_CASE("voxel: free voxels of a mesh container are exactly the voxels inside it (corner oracle)", "[pack3d_voxel]") {
   // convex container: a closed box lies in it iff its 8 corners do (independent of the surface test)
   const Mesh t = tetra({Q("-0.5"), Q("-0.25"), 0}, {Q("6.5"), 0, Q("0.5")}, {0, Q("5.75"), Q("0.25")}, {Q("1.5"), Q("1.5"), Q("5.5")});
-  Scene s = scene_of({}, {});
+  Scene s = test::stones_scene({}, {});
   s.container_kind = Scene::ContainerKind::mesh;
   s.container_mesh = t;
   s.box = bounding_box(t);

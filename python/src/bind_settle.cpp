@@ -75,11 +75,17 @@ PACKORACLE_PY_BIND(settle) {
   pyb::class_<PyramidLp>(m, "PyramidLp", "one exact LP of the pyramid relaxation: lambda (feasible) or farkas")
       ROS(PyramidLp, solved) ROS(PyramidLp, feasible) ROS(PyramidLp, verified) ROS(PyramidLp, objective)
       ROS(PyramidLp, lambda) .def_readonly("lambda_", &PyramidLp::lambda) ROS(PyramidLp, farkas) ROS(PyramidLp, seconds);
+  pyb::class_<LocalForce>(m, "LocalForce", "an exact force ON the stone at contacts[contact].points[point]")
+      ROS(LocalForce, contact) ROS(LocalForce, point) ROS(LocalForce, force);
+  pyb::class_<StoneVerdict>(m, "StoneVerdict",
+                            "a free stone's local equilibrium, the others held fixed (docs/stability.md, per-stone)")
+      ROS(StoneVerdict, verdict) ROS(StoneVerdict, from_pile) ROS(StoneVerdict, columns) ROS(StoneVerdict, forces)
+      ROS(StoneVerdict, farkas) ROS(StoneVerdict, reason);
   pyb::class_<StabilityRun>(m, "StabilityReport", "the typed result of stability (stability3d.hpp; docs/stability.md)")
       ROS(StabilityRun, verdict) ROS(StabilityRun, reason) ROS(StabilityRun, stones) ROS(StabilityRun, contacts)
       ROS(StabilityRun, free_stones) ROS(StabilityRun, rows) ROS(StabilityRun, columns) ROS(StabilityRun, inscribed)
       ROS(StabilityRun, circumscribed) ROS(StabilityRun, forces) ROS(StabilityRun, mu_in_sq) ROS(StabilityRun, mu_out_sq)
-      ROS(StabilityRun, options)
+      ROS(StabilityRun, options) ROS(StabilityRun, stone_verdicts) ROS(StabilityRun, farkas_stones)
       .def("to_json", [](const StabilityRun& r) { return dump(to_json(r, r.scene, r.options)); },
            "the `packoracle stability` document (byte-identical)")
       .def("__repr__", [](const StabilityRun& r) {

@@ -271,3 +271,48 @@ def test_stability_to_json_is_the_cli_stdout(name):
     out = subprocess.run([CLI, "stability", path, "--friction", "1/2"], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert out.stdout == p.stdout  # byte-identical: the document holds no wall times
+
+
+# Per-stone verdicts as typed values (stone_verdicts[k] belongs to stones[free_stones[k]]).
+_CHILD_LOCAL = r"""
+import json, sys
+import packoracle as po
+r = po.stability(sys.argv[1], friction="1/2")
+out = {"pile": r.verdict.name, "farkas_stones": [r.stones[i].id for i in r.farkas_stones], "stones": {}}
+for k, i in enumerate(r.free_stones):
+    v = r.stone_verdicts[k]
+    s = r.stones[i]
+    out["stones"][s.id] = {
+        "verdict": v.verdict.name, "from_pile": v.from_pile, "com": [str(c) for c in s.com], "mass": str(s.mass),
+        "forces": [[str(c) for c in f.force] for f in v.forces],
+        "points": [[str(c) for c in r.contacts[f.contact].points[f.point]] for f in v.forces],
+        "farkas": [str(c) for c in v.farkas],
+        "contact_points": [[str(x) for x in q] for c in r.contacts
+                           if c.a == i or (c.other.name == "stone" and c.b == i) for q in c.points]}
+print(json.dumps(out))
+"""
+
+
+def test_stability_per_stone_verdicts_typed():
+    # overhang by 10⁻⁹: the top's centre of mass is past the base's edge, so the top cannot stand
+    # even with the base held fixed (local Farkas); the base, with the top held fixed, balances.
+    path = os.path.join(SETTLE, "overhang_500000001_1000000000.json")
+    p = subprocess.run([sys.executable, "-c", _CHILD_LOCAL, path], capture_output=True, text=True, env=os.environ)
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    assert out["pile"] == "not_admissible" and out["farkas_stones"] == ["top"]
+    base, top = out["stones"]["base"], out["stones"]["top"]
+    assert base["verdict"] == "admissible" and not base["from_pile"]
+    _check_equilibrium({"com": base["com"], "forces": [base["forces"]], "points": [base["points"]]}, F(base["mass"]))
+    # the top's certificate y, checked by hand (docs/stability.md): −y = (v, ω) is a virtual motion
+    # about its COM on which gravity (0, 0, −m) does positive work (v_z < 0) while no point of its
+    # contact with the base moves into the base (upward velocity v + ω × (p − com) ≥ 0 there)
+    assert top["verdict"] == "not_admissible" and len(top["farkas"]) == 6
+    v, w = [-F(c) for c in top["farkas"][:3]], [-F(c) for c in top["farkas"][3:]]
+    com = [F(c) for c in top["com"]]
+    assert v[2] < 0
+    pts = [[F(c) for c in q] for q in top["contact_points"]]
+    assert len(pts) > 0
+    for q in pts:
+        r = [q[i] - com[i] for i in range(3)]
+        assert v[2] + w[0] * r[1] - w[1] * r[0] >= 0

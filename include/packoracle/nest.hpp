@@ -37,6 +37,8 @@ struct Options {
   std::optional<Rule> rule;     // default: xy for strips, yx otherwise
   Mode mode = Mode::bottom_left;
   Rational kappa = Rational(1, 4);  // boundary mode: the acceptance fraction κ ≥ 0
+  // boundary mode: the contact tolerance τ ≥ 0 (docs/nest.md §9); unset = 0 (exact contact, not echoed)
+  std::optional<Rational> tolerance;
   Rational spacing = 0;         // σ between parts
   Rational margin = 0;          // m to the container boundary
   int orders = 1;               // K

@@ -16,7 +16,7 @@ namespace {
 
 struct NestOpts {
   std::string input, output, jagua_out, svg, input_format = "auto", numbers = "decimal", rule;
-  std::string spacing = "0", margin = "0", mode = "bottom-left", kappa = "1/4";
+  std::string spacing = "0", margin = "0", mode = "bottom-left", kappa = "1/4", tolerance;  // empty: not given
   int orders = 1, jobs = 1, angle_bits = 24;
   unsigned long long seed = 1;
   double budget = 0;
@@ -46,6 +46,7 @@ ExitCode run_nest(const NestOpts& o) {
   opt.angle_bits = o.angle_bits;
   opt.mode = o.mode == "boundary" ? nest::Mode::boundary : nest::Mode::bottom_left;
   opt.kappa = parse_exact(o.kappa);
+  if (!o.tolerance.empty()) opt.tolerance = apply_number_model(parse_exact(o.tolerance), m);
   const auto t0 = std::chrono::steady_clock::now();
   std::mutex mu;
   if (!o.quiet)
@@ -94,6 +95,8 @@ void add_nest_command(CLI::App& app, Runner& runner) {
   sub->add_option("--mode", o->mode, "placement rule: bottom-left (default) or boundary (rim contact, docs/nest.md §9)")
       ->check(CLI::IsMember({"bottom-left", "boundary"}));
   sub->add_option("--kappa", o->kappa, "boundary mode: accept when contact >= kappa * min(part perimeter, rim length) (exact; default 1/4)");
+  sub->add_option("--tolerance", o->tolerance,
+                  "boundary mode: a part edge with both ends within tau of a rim edge's line is in contact (exact; default 0)");
   sub->add_option("--spacing", o->spacing, "clearance between parts (exact; default 0)");
   sub->add_option("--margin", o->margin, "clearance to the container boundary (exact; default 0)");
   sub->add_option("--orders", o->orders, "K orders (multi-start): area, perimeter, bbox area, longest edge, then shuffles")

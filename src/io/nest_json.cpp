@@ -73,6 +73,7 @@ OrderedJson options_json(const NestResult& r) {
   if (r.options.mode == Mode::boundary) {  // only in boundary mode: bottom-left output is unchanged
     o["mode"] = to_string(r.options.mode);
     o["kappa"] = exact(r.options.kappa);
+    if (r.options.tolerance) o["tolerance"] = exact(*r.options.tolerance);  // only when given
   }
   return o;
 }

@@ -467,7 +467,7 @@ void prepare_sheets(Ctx& ctx) {
       const Box2 b = bounding_box(region);
       region = rect(b.min.x + m, b.min.y + m, b.max.x - m, b.max.y - m);
     }
-    ctx.rims.push_back(detail::make_rim(region));
+    ctx.rims.push_back(detail::make_rim(region, ctx.opt.tolerance.value_or(0)));
     ctx.rim_lengths.push_back(detail::rim_length(ctx.rims.back()));
   }
   for (const certify::ItemType& it : ctx.inst.items) ctx.perimeters.push_back(detail::perimeter(it.shape));
@@ -538,6 +538,9 @@ NestResult nest(const Layout& inst, const Options& options) {
   if (options.mode == Mode::boundary && ctx.kind == LayoutKind::strip)
     throw Error(ErrorCode::invalid_argument, "nest: boundary mode needs a sheet or bins (a strip has no closed rim)");
   if (options.kappa < 0) throw Error(ErrorCode::invalid_argument, "nest: --kappa must be >= 0");
+  if (options.tolerance && options.mode != Mode::boundary)
+    throw Error(ErrorCode::invalid_argument, "nest: --tolerance applies to --mode boundary only");
+  if (options.tolerance && *options.tolerance < 0) throw Error(ErrorCode::invalid_argument, "nest: --tolerance must be >= 0");
   ctx.rule = options.rule ? *options.rule : ctx.kind == LayoutKind::strip ? Rule::xy : Rule::yx;
   ctx.types = prepare_types(inst, options);
   prepare_sheets(ctx);

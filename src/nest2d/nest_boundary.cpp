@@ -32,6 +32,13 @@ void for_each_edge(const Polygon& p, F f) {
 }
 
 Rational dot(const Point2& u, const Point2& v) { return u.x * v.x + u.y * v.y; }
+Rational cross(const Point2& u, const Point2& v) { return u.x * v.y - u.y * v.x; }
+
+// q within τ of the line through a with direction d (|d|² = len2): cross(d, q − a)² ≤ τ²·|d|²
+bool near_line(const Point2& a, const Point2& d, const Rational& len2, const Rational& tol2, const Point2& q) {
+  const Rational c = cross(d, {q.x - a.x, q.y - a.y});
+  return sgn(tol2) == 0 ? sgn(c) == 0 : c * c <= tol2 * len2;
+}
 
 }  // namespace
 
@@ -110,8 +117,10 @@ Rational measure_of_intersection(const Intervals& a, const Intervals& b) {
   return m;
 }
 
-Rim make_rim(const Polygon& region) {
+Rim make_rim(const Polygon& region, const Rational& tolerance) {
   Rim rim;
+  rim.tol = tolerance;
+  rim.tol2 = tolerance * tolerance;
   for_each_edge(region, [&](const Point2& a, const Point2& b) {
     if (a == b) return;
     rim.edges.push_back({a, b});
@@ -139,16 +148,17 @@ SqrtSum perimeter(const Polygon& p) {
 std::vector<Intervals> rim_contact(const Rim& rim, const Polygon& placed) {
   std::vector<Intervals> out(rim.edges.size());
   const Box2 pb = bounding_box(placed);
+  const Rational& t = rim.tol;  // a contact edge meets e's box grown by τ
   for (size_t e = 0; e < rim.edges.size(); ++e) {
     const Point2& a = rim.edges[e].a;
     const Point2& b = rim.edges[e].b;
-    if (std::max(a.x, b.x) < pb.min.x || std::min(a.x, b.x) > pb.max.x || std::max(a.y, b.y) < pb.min.y ||
-        std::min(a.y, b.y) > pb.max.y)
+    if (std::max(a.x, b.x) + t < pb.min.x || std::min(a.x, b.x) - t > pb.max.x || std::max(a.y, b.y) + t < pb.min.y ||
+        std::min(a.y, b.y) - t > pb.max.y)
       continue;
     const Point2 d{b.x - a.x, b.y - a.y};
     Intervals iv;
     for_each_edge(placed, [&](const Point2& u, const Point2& v) {
-      if (u == v || orientation(a, b, u) != 0 || orientation(a, b, v) != 0) return;
+      if (u == v || !near_line(a, d, rim.len2[e], rim.tol2, u) || !near_line(a, d, rim.len2[e], rim.tol2, v)) return;
       Rational tu = dot({u.x - a.x, u.y - a.y}, d) / rim.len2[e], tv = dot({v.x - a.x, v.y - a.y}, d) / rim.len2[e];
       if (tv < tu) std::swap(tu, tv);
       const Rational lo = std::max(tu, Rational(0)), hi = std::min(tv, Rational(1));

@@ -33,18 +33,22 @@ Intervals union_of(Intervals v);
 Rational measure(const Intervals& v);
 Rational measure_of_intersection(const Intervals& a, const Intervals& b);  // both normalized
 
-// The rim: the boundary of the placement region (every ring), as directed edges.
+// The rim: the boundary of the placement region (every ring), as directed edges, and the contact
+// tolerance τ ≥ 0 (--tolerance; docs/nest.md §9).
 struct Rim {
   std::vector<Segment2> edges;
   std::vector<Rational> len2;  // squared lengths
+  Rational tol = 0, tol2 = 0;  // τ, τ²
 };
-Rim make_rim(const Polygon& region);
+Rim make_rim(const Polygon& region, const Rational& tolerance = 0);
 // The exact perimeter of a rim / of a polygon (every ring).
 SqrtSum rim_length(const Rim& rim);
 SqrtSum perimeter(const Polygon& p);
 
-// Per rim edge: the parameter intervals where ∂placed runs along the edge with positive length
-// (collinear overlap of a placed edge with the rim edge; point touches have length 0).
+// Per rim edge e: the parameter intervals where ∂placed runs along e with positive length. An edge
+// f of `placed` is in contact when both its ends q lie within τ of the line through e, exactly
+// cross(e, q − e.a)² ≤ τ²·|e|²; its interval is f projected onto e, u = dot(q − e.a, e)/|e|²,
+// clipped to [0, 1]. τ = 0: collinear overlap (point touches have length 0).
 std::vector<Intervals> rim_contact(const Rim& rim, const Polygon& placed);
 // Σₑ measure(intervalsₑ)·|e|.
 SqrtSum arc_length(const Rim& rim, const std::vector<Intervals>& per_edge);

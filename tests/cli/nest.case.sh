@@ -27,6 +27,24 @@ expect_output_contains '"verdict": "feasible"'
 expect_exit 3 nest "$NF/strip_small.json" --mode boundary -o "$NT/sb.json" --quiet
 expect_output_contains '"code": "invalid_argument"'
 expect_exit 3 nest "$NF/bins_small.json" --mode boundary --kappa -1 -o "$NT/bk.json" --quiet
+# boundary --tolerance (docs/nest.md §9): the bar's top edge is recessed 1/10 between its feet. By
+# hand: tau = 0.1 (read as 1/10, echoed) counts the recess, contact 9 at (0,8) passes kappa*per(B)
+# = 51/20 + sqrt(17)/2 ~ 4.61: placed by boundary, certified; tau = 0.05: contact 3, bottom-left
+expect_exit 0 nest "$NF/sheet_recess.frahan.json" --mode boundary --tolerance 0.1 -o "$NT/rt.json" --quiet
+expect_output_contains '"tolerance": "1/10"'
+expect_output_contains '"placed_by": "boundary"'
+expect_output_contains '"boundary_placements": 1'
+expect_exit 0 certify "$NT/rt.json"
+expect_output_contains '"verdict": "feasible"'
+expect_exit 0 nest "$NF/sheet_recess.frahan.json" --mode boundary --tolerance 0.05 --quiet
+expect_output_contains '"tolerance": "1/20"'
+expect_output_contains '"placed_by": "bottom-left"'
+expect_output_contains '"boundary_fallbacks": 1'
+# a negative tau, and --tolerance outside boundary mode: invalid_argument, exit 3
+expect_exit 3 nest "$NF/sheet_recess.frahan.json" --mode boundary --tolerance -1/10 --quiet
+expect_output_contains '"code": "invalid_argument"'
+expect_exit 3 nest "$NF/sheet_recess.frahan.json" --tolerance 1/10 --quiet
+expect_output_contains '"code": "invalid_argument"'
 # strip (jagua SPP): layout, jagua solution and SVG; both documents certify feasible
 expect_exit 0 nest "$NF/strip_small.json" -o "$NT/s.json" --jagua-out "$NT/s.sol.json" --svg "$NT/s.svg"
 expect_stderr_contains 'placed, U'

@@ -211,4 +211,17 @@ inline int orient3(const FVec3& a, const FVec3& b, const FVec3& c, const FVec3& 
   return sign(dot(cross(sub(b, a), sub(c, a)), sub(d, a)));
 }
 
+// ---- mesh-check self-intersection filter (issue #12, helper h4; docs/filtered_kernel.md §10) ----
+// Image of the projection of p that drops coordinate `axis` (0: (y, z), 1: (z, x), 2: (x, y)), so
+// orient() of projected points has the sign of the normal's `axis` component. Exact: no rounding.
+inline FPoint project(const FVec3& p, int axis) {
+  if (axis == 0) return {p.y.x, p.z.x, p.y.e, p.z.e};
+  if (axis == 1) return {p.z.x, p.x.x, p.z.e, p.x.e};
+  return {p.x.x, p.y.x, p.x.e, p.y.e};
+}
+// Side of p relative to the plane through a with normal image n: sign of n·(p − a) ∈ {−1, 1}, or
+// kUnknown (= orient3(a, b, c, p) when n is the image of (b − a) × (c − a)).
+inline int side(const FVec3& n, const FVec3& a, const FVec3& p) { return sign(dot(n, sub(p, a))); }
+// ---- end of the mesh-check block ----------------------------------------------------------------
+
 }  // namespace packoracle::fk

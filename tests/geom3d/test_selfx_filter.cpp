@@ -134,19 +134,23 @@ Mesh random_soup() {
   Mesh m;
   for (int k = 0; k < npts; ++k) {
     const int i = *rc::gen::inRange(0, 5), j = *rc::gen::inRange(0, 5);
-    Rational eps = 0;
-    switch (*rc::gen::inRange(0, 5)) {
-      case 1: {
-        Rational u(1);
-        mpq_div_2exp(u.get_mpq_t(), u.get_mpq_t(), static_cast<unsigned long>(*rc::gen::inRange(40, 70)));
-        eps = *rc::gen::inRange(-3, 4) * u;
-        break;
+    auto tiny = []() -> Rational {
+      switch (*rc::gen::inRange(0, 5)) {
+        case 1: {
+          Rational u(1);
+          mpq_div_2exp(u.get_mpq_t(), u.get_mpq_t(), static_cast<unsigned long>(*rc::gen::inRange(40, 70)));
+          return *rc::gen::inRange(-3, 4) * u;
+        }
+        case 2: return Rational(*rc::gen::inRange(-3, 4), 1000000007);
+        case 3: return Rational(*rc::gen::inRange(-3, 4)) / 4;
+        case 4: return Rational(*rc::gen::inRange(-3, 4)) * parse_exact("1e-20");
+        default: return Rational(0);
       }
-      case 2: eps = Rational(*rc::gen::inRange(-3, 4), 1000000007); break;
-      case 3: eps = Rational(*rc::gen::inRange(-3, 4)) / 4; break;
-      default: break;
-    }
-    Point3 p{off + i * e1.x + j * e2.x + eps * n.x, off + i * e1.y + j * e2.y + eps * n.y, i * e1.z + j * e2.z + eps * n.z};
+    };
+    const Rational eps = tiny(), di = tiny(), dj = tiny();  // off the plane; along the plane
+    const Rational fi = i + di, fj = j + dj;
+    Point3 p{off + fi * e1.x + fj * e2.x + eps * n.x, off + fi * e1.y + fj * e2.y + eps * n.y,
+             fi * e1.z + fj * e2.z + eps * n.z};
     if (round64) p = {Rational(to_double(p.x)), Rational(to_double(p.y)), Rational(to_double(p.z))};
     m.vertices.push_back(p);
   }

@@ -53,7 +53,7 @@ bool exact_pair(const std::array<std::uint32_t, 3>& a, const std::array<std::uin
 }  // namespace
 
 namespace selfx {
-Stats g_stats;
+thread_local Stats g_stats;
 }
 
 namespace {

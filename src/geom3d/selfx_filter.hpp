@@ -33,10 +33,10 @@ Answer pair(const Images& im, const Mesh& m, std::size_t fa, std::size_t fb, int
 // The same pass with the filter off (every candidate pair decided by Epeck): the tests' oracle.
 std::vector<std::pair<long, long>> pairs_unfiltered(const Mesh& m);
 
-// Counts of the last self_intersecting_pairs call (benchmark only; not thread-safe).
+// Counts of the last self_intersecting_pairs call (benchmark only; per thread).
 struct Stats {
   long candidates = 0, exact = 0;  // box pairs, pairs decided by the exact path
 };
-extern Stats g_stats;
+extern thread_local Stats g_stats;
 
 }  // namespace packoracle::selfx

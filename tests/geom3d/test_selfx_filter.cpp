@@ -135,7 +135,7 @@ Mesh random_soup() {
   for (int k = 0; k < npts; ++k) {
     const int i = *rc::gen::inRange(0, 5), j = *rc::gen::inRange(0, 5);
     auto tiny = []() -> Rational {
-      switch (*rc::gen::inRange(0, 5)) {
+      switch (*rc::gen::inRange(0, 9)) {  // 0 in 5 of 9: exact contacts stay common
         case 1: {
           Rational u(1);
           mpq_div_2exp(u.get_mpq_t(), u.get_mpq_t(), static_cast<unsigned long>(*rc::gen::inRange(40, 70)));

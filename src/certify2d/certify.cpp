@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include <mpfr.h>
 
@@ -192,6 +193,7 @@ struct Container2 {
   std::vector<FPoly> f_holes;
   std::vector<FPoly> f_zones;
   Box2 rect;  // when is_rectangle
+  FBox rect_in;  // inner doubles of rect: rect_in.x0 ≥ rect.min.x, rect_in.x1 ≤ rect.max.x, ... (filter)
   Rational area;
 };
 
@@ -238,17 +240,31 @@ void prepare_containers(Run& run) {
     }
     for (const Zone& z : c.zones) C[k].f_zones.push_back(detail::make_fpoly(z.shape));
     C[k].rect = bounding_box(c.shape);
+    C[k].rect_in = {fk::upper(C[k].rect.min.x), fk::upper(C[k].rect.min.y), fk::lower(C[k].rect.max.x), fk::lower(C[k].rect.max.y)};
     C[k].area = area(c.shape);
   }
 }
 
-// Places every item (exactly, or under an enclosure: an InexactRotation record).
+// k when deg is a multiple of 90 (k quarter turns, 0..3), else -1: integers without GMP division.
+int quarter_turns(const Rational& deg) {
+  if (deg.get_den() == 1 && deg.get_num().fits_slong_p()) {
+    const long d = ((deg.get_num().get_si() % 360) + 360) % 360;
+    return d % 90 == 0 ? static_cast<int>(d / 90) : -1;
+  }
+  const Rational q = reduce_degrees(deg) / 90;
+  return q.get_den() == 1 ? static_cast<int>(q.get_num().get_si()) : -1;
+}
+
+// Places every item (exactly, or under an enclosure: an InexactRotation record). Per item type,
+// the area and the FPoly of the unplaced shape are computed once (issue #12 goal B).
 void place_items(Run& run) {
   const Layout& L = run.L;
   Report& rep = run.rep;
   const size_t n = L.placements.size();
   std::vector<Placed>& P = run.P;
   P.resize(n);
+  std::vector<std::optional<Rational>> item_area(L.items.size());
+  std::vector<std::optional<FPoly>> item_f(L.items.size());
   for (size_t i = 0; i < n; ++i) {
     limits::checkpoint();  // issue #13: per-input budget
     const Placement& pl = L.placements[i];
@@ -257,18 +273,25 @@ void place_items(Run& run) {
       P[i].ps.polygon = *pl.placed;
       P[i].area = area(*pl.placed);
       P[i].id = std::to_string(i);
+      P[i].f = detail::make_fpoly(P[i].ps.polygon);
     } else {
       if (pl.item >= L.items.size()) throw Error(ErrorCode::invalid_argument, "placement names an unknown item", static_cast<long>(i));
       const ItemType& it = L.items[pl.item];
       P[i].ps = place(it.shape, pl.rotation_deg, pl.translation, run.opt.mpfr_bits);
-      P[i].area = area(it.shape);  // rotation-invariant, exact even for enclosed rotations
+      if (!item_area[pl.item]) item_area[pl.item] = area(it.shape);
+      P[i].area = *item_area[pl.item];  // rotation-invariant, exact even for enclosed rotations
       P[i].id = it.id;
       if (!P[i].ps.exact) rep.inexact_rotations.push_back({i, it.id, pl.rotation_deg, P[i].ps.enclosure_width, P[i].ps.radius});
+      const int k = P[i].ps.exact ? quarter_turns(pl.rotation_deg) : -1;
+      if (k >= 0) {
+        if (!item_f[pl.item]) item_f[pl.item] = detail::make_fpoly(it.shape);
+        P[i].f = detail::placed_fpoly(*item_f[pl.item], k, fk::approx(pl.translation));
+      } else {
+        P[i].f = detail::make_fpoly(P[i].ps.polygon);
+      }
     }
     if (!P[i].ps.exact) P[i].slack = boundary_band_area(P[i].ps.polygon, P[i].ps.radius);
-    P[i].f = detail::make_fpoly(P[i].ps.polygon);
     P[i].box = fk::grow(P[i].f.box, fk::upper(P[i].ps.radius));  // outward (issue #14)
-    rep.figure.placed.push_back(P[i].ps.polygon);
     rep.figure.placed_container.push_back(pl.container);
   }
   for (const Container2& c : run.C) rep.figure.containers.push_back(c.c->shape);
@@ -332,7 +355,10 @@ Inside check_containment(Run& run, size_t i) {
   const Rational& r = Pi.ps.radius;
   const bool exact = Pi.ps.exact;
   Inside inside = Inside::unsure;
-  if (c.c->is_rectangle) {
+  if (c.c->is_rectangle && Pi.box.x0 >= c.rect_in.x0 && Pi.box.y0 >= c.rect_in.y0 && Pi.box.x1 <= c.rect_in.x1 &&
+      Pi.box.y1 <= c.rect_in.y1) {
+    inside = Inside::yes;  // filter: the outward box, grown by r, lies in the rectangle (docs/filtered_kernel.md §10)
+  } else if (c.c->is_rectangle) {
     const Box2 b = bounding_box(A);
     if (b.min.x - r >= c.rect.min.x && b.max.x + r <= c.rect.max.x && b.min.y - r >= c.rect.min.y &&
         b.max.y + r <= c.rect.max.y)
@@ -679,10 +705,19 @@ void compute_metrics(Run& run) {
     s.density = m.placed_area / (*L.strip_width * *L.strip_height);
     bool all_exact = true;
     Rational used = 0;
+    // filter (docs/filtered_kernel.md §10): an item whose upper bound of max x is below some item's
+    // lower bound of max x cannot hold the maximum; only the others are measured exactly
+    double floor_max = -fk::detail::kInf;
+    for (const Placed& p : P)
+      for (const fk::FPoint& v : p.f.v) floor_max = std::max(floor_max, fk::detail::lo(v.x, v.ex));
     for (const Placed& p : P) {
       all_exact = all_exact && p.ps.exact;
-      const Box2 b = bounding_box(p.ps.polygon);
-      if (b.max.x > used) used = b.max.x;
+      if (p.f.box.x1 < floor_max) continue;
+      auto scan = [&](const Ring& r) {
+        for (const Point2& v : r)
+          if (v.x > used) used = v.x;
+      };
+      scan(p.ps.polygon.outer);  // the max x of a polygon is on its outer ring
     }
     if (all_exact) s.used_length = used;
     m.strip = std::move(s);
@@ -830,6 +865,8 @@ Report certify(const Layout& L, const Options& opt) {
   compute_metrics(run);
   compare_claims(run);
   decide(run);
+  rep.figure.placed.reserve(run.P.size());
+  for (Placed& p : run.P) rep.figure.placed.push_back(std::move(p.ps.polygon));  // no copy (issue #12 goal B)
   return rep;
 }
 

@@ -47,6 +47,25 @@ FPoly make_fpoly(const Polygon& p) {
   return f;
 }
 
+FPoly placed_fpoly(const FPoly& item, int k, const fk::FPoint& t) {
+  FPoly f;
+  f.edges = item.edges;
+  f.v.reserve(item.v.size());
+  f.box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+  for (const fk::FPoint& q : item.v) {
+    fk::FPoint r = q;  // image of the rotated vertex: same rule as rotated_quarter_turns
+    switch (k) {
+      case 1: r = {-q.y, q.x, q.ey, q.ex}; break;
+      case 2: r = {-q.x, -q.y, q.ex, q.ey}; break;
+      case 3: r = {q.y, -q.x, q.ey, q.ex}; break;
+      default: break;
+    }
+    f.v.push_back(fk::translate(r, t));
+    f.box = fk::join(f.box, fk::box(f.v.back()));
+  }
+  return f;
+}
+
 BoundaryRelation boundary_relation(const FPoly& A, const FPoly& B) {
   const FBox common{std::max(A.box.x0, B.box.x0), std::max(A.box.y0, B.box.y0), std::min(A.box.x1, B.box.x1),
                     std::min(A.box.y1, B.box.y1)};

@@ -20,6 +20,10 @@ struct FPoly {
 };
 
 FPoly make_fpoly(const Polygon& p);
+// The FPoly of the item placed by k quarter turns then translated by t, from the item's FPoly
+// (issue #12 goal B: no mpq → double conversion per placed vertex). A quarter turn of an image is
+// exact (swap / negate); the translation is fk::translate (docs/filtered_kernel.md §5).
+FPoly placed_fpoly(const FPoly& item, int k, const fk::FPoint& t);
 
 enum class BoundaryRelation {
   disjoint,   // certain: no edge of A meets an edge of B (closed segments)

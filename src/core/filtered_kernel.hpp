@@ -117,6 +117,12 @@ inline double upper(const Rational& v) {
   return detail::hi(f.x, f.e);
 }
 
+// A double ≤ v (−inf when v is outside the filter's range; issue #12 goal B, certify's rectangle filter).
+inline double lower(const Rational& v) {
+  const FNum f = approx(v);
+  return detail::lo(f.x, f.e);
+}
+
 // Images of p + t and of (a + b)/2 from the images of p, t, a, b (§5).
 inline FPoint translate(const FPoint& p, const FPoint& t) {
   const double x = p.x + t.x, y = p.y + t.y;

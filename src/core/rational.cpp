@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "packoracle/error.hpp"
+#include "src/core/number_fast.hpp"
 
 namespace packoracle {
 
@@ -114,7 +115,123 @@ static Rational parse_fraction(std::string_view text, std::string_view p, std::s
   return result;
 }
 
-Rational parse_exact(std::string_view text) {
+
+// ---- machine-integer fast paths (issue #12 goal B; src/core/number_fast.hpp) -------------------
+namespace detail {
+
+namespace {
+using u64 = unsigned long long;
+using u128 = unsigned __int128;
+static_assert(sizeof(unsigned long) == 8, "mpz_set_ui must take 64 bits");
+constexpr u64 kPow10[20] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
+                            100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
+                            10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+                            100000000000000000ull, 1000000000000000000ull, 10000000000000000000ull};
+inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// out = ±num / den (already coprime, den > 0): the canonical mpq, set limb by limb.
+void set_ratio(Rational& out, u64 num, u64 den, bool negative) {
+  mpz_set_ui(mpq_numref(out.get_mpq_t()), static_cast<unsigned long>(num));
+  mpz_set_ui(mpq_denref(out.get_mpq_t()), static_cast<unsigned long>(den));
+  if (negative) mpz_neg(mpq_numref(out.get_mpq_t()), mpq_numref(out.get_mpq_t()));
+}
+}  // namespace
+
+bool parse_decimal_fast(std::string_view s, bool negative, Rational& out) {
+  const char *p = s.data(), *end = p + s.size();
+  u64 m = 0;
+  long frac = 0;  // digits after '.'
+  bool any = false;
+  for (; p < end && is_digit(*p); ++p, any = true) {
+    if (m >= kPow10[18]) return false;  // would overflow 64 bits: general path
+    m = 10 * m + static_cast<u64>(*p - '0');
+  }
+  if (p < end && *p == '.') {
+    for (++p; p < end && is_digit(*p); ++p, ++frac, any = true) {
+      if (m >= kPow10[18]) return false;
+      m = 10 * m + static_cast<u64>(*p - '0');
+    }
+  }
+  if (!any) return false;
+  long e = 0;
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    bool eneg = false;
+    if (p < end && (*p == '+' || *p == '-')) eneg = *p++ == '-';
+    if (p == end) return false;
+    for (; p < end && is_digit(*p); ++p) {
+      if (e >= 100000) return false;  // a long exponent: general path
+      e = 10 * e + (*p - '0');
+    }
+    if (eneg) e = -e;
+  }
+  if (p != end) return false;  // not the simple grammar: the general path decides (or rejects)
+  if (m == 0) {
+    out = 0;
+    return true;
+  }
+  long k = frac - e;  // value = m · 10^-k
+  while (k > 0 && m % 10 == 0) m /= 10, --k;
+  if (k <= 0) {
+    if (-k > 15) return false;
+    const u128 v = static_cast<u128>(m) * kPow10[-k];
+    if (v > kPow10[15]) return false;  // beyond the coordinate limit: the general path throws
+    set_ratio(out, static_cast<u64>(v), 1, negative);
+    return true;
+  }
+  if (k > 19) return false;
+  // reduce m / (2^k 5^k): m has no factor 10 left, so at most one of 2, 5 divides it
+  u64 den2 = static_cast<u64>(k), den5 = static_cast<u64>(k);
+  while (den2 > 0 && (m & 1) == 0) m >>= 1, --den2;
+  while (den5 > 0 && m % 5 == 0) m /= 5, --den5;
+  u64 den = u64(1) << den2;
+  for (u64 i = 0; i < den5; ++i) den *= 5;  // 2^a 5^b ≤ 10^19 < 2^64
+  if (static_cast<u128>(m) > static_cast<u128>(kPow10[15]) * den) return false;
+  set_ratio(out, m, den, negative);
+  return true;
+}
+
+bool round_to_binary_fast(const Rational& x, int prec, Rational& out) {
+  const mpz_srcptr num = x.get_num_mpz_t(), den = x.get_den_mpz_t();
+  if (mpz_size(num) > 1 || mpz_size(den) != 1) return false;
+  if (mpz_sgn(num) == 0) {
+    out = 0;
+    return true;
+  }
+  // 2^-64 < |x| < 2^64: a normal number of binary32 and binary64, never an overflow
+  const u64 n = mpz_getlimbn(num, 0), d = mpz_getlimbn(den, 0);
+  const int e0 = (64 - __builtin_clzll(n)) - (64 - __builtin_clzll(d));  // 2^(e0−1) < n/d < 2^(e0+1)
+  int s = prec - e0;                                                      // q = ⌊n 2^s / d⌋ ∈ [2^(p−1), 2^(p+1))
+  u128 N = n, D = d;
+  if (s >= 0) N <<= s;   // < 2^(p + bits(d)) ≤ 2^117
+  else D <<= -s;         // < 2^(bits(n)) ≤ 2^64
+  u64 q = static_cast<u64>(N / D);
+  const u128 r = N % D;
+  bool up;
+  if (q >> prec) {  // p+1 bits: drop one, round on it and the remainder (ties to even)
+    const bool guard = q & 1, sticky = r != 0;
+    q >>= 1, --s;
+    up = guard && (sticky || (q & 1));
+  } else {
+    up = 2 * r > D || (2 * r == D && (q & 1));
+  }
+  q += up;  // value = q · 2^-s exactly (q = 2^p after a carry is still representable)
+  const int t = __builtin_ctzll(q);
+  q >>= t, s -= t;
+  const bool negative = mpz_sgn(num) < 0;
+  if (s > 0) {
+    set_ratio(out, q, 1, negative);
+    mpz_mul_2exp(mpq_denref(out.get_mpq_t()), mpq_denref(out.get_mpq_t()), static_cast<mp_bitcnt_t>(s));
+  } else {
+    set_ratio(out, q, 1, negative);
+    mpz_mul_2exp(mpq_numref(out.get_mpq_t()), mpq_numref(out.get_mpq_t()), static_cast<mp_bitcnt_t>(-s));
+  }
+  return true;
+}
+
+}  // namespace detail
+
+Rational detail::parse_exact_general(std::string_view text) {
   std::string_view s = text;
   if (s.empty()) throw bad(text, "empty");
   bool negative = false;
@@ -128,6 +245,15 @@ Rational parse_exact(std::string_view text) {
   if (negative) result = -result;
   check_number_limits(result, text);
   return result;
+}
+
+Rational parse_exact(std::string_view text) {
+  std::string_view s = text;
+  const bool negative = !s.empty() && s[0] == '-';
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
+  Rational out;
+  if (!s.empty() && s[0] != '+' && s[0] != '-' && detail::parse_decimal_fast(s, negative, out)) return out;
+  return detail::parse_exact_general(text);
 }
 
 namespace {
@@ -159,6 +285,13 @@ class ExponentRange {
 }  // namespace
 
 Rational apply_number_model(const Rational& x, NumberModel model) {
+  if (model == NumberModel::decimal) return x;
+  Rational out;
+  if (detail::round_to_binary_fast(x, model == NumberModel::binary64 ? 53 : 24, out)) return out;
+  return detail::apply_number_model_general(x, model);
+}
+
+Rational detail::apply_number_model_general(const Rational& x, NumberModel model) {
   if (model == NumberModel::decimal) return x;
   const Format fmt = model == NumberModel::binary64 ? kBinary64 : kBinary32;
   mpfr_t f;

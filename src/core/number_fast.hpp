@@ -1,0 +1,26 @@
+// Machine-integer fast paths of parse_exact and apply_number_model (issue #12 goal B: no GMP
+// allocation beyond the result on the common short literal). Both are exact integer arithmetic
+// (no floating point): they return the same canonical rational as the general GMP/MPFR paths, or
+// nothing when the input is outside their simple case (the caller then takes the general path,
+// which also produces every error). Tested against the general paths in tests/core/prop_number_fast.cpp.
+#pragma once
+#include <string_view>
+
+#include "packoracle/rational.hpp"
+
+namespace packoracle::detail {
+
+// s = the unsigned part of a decimal literal: digits [ "." digits ] [ (e|E) [sign] digits ].
+// Writes the exact value into out and returns true when every significant digit fits a 64-bit
+// integer, the scale fits, and the value is within the limits; otherwise false (out untouched).
+bool parse_decimal_fast(std::string_view s, bool negative, Rational& out);
+
+// x rounded to nearest-even in `prec` bits (24 or 53) when |num| < 2^64 and den < 2^64 (then no
+// subnormal or overflow case exists for binary32/binary64); false otherwise.
+bool round_to_binary_fast(const Rational& x, int prec, Rational& out);
+
+// The general paths, exposed for the tests (the oracle of the fast paths).
+Rational parse_exact_general(std::string_view text);
+Rational apply_number_model_general(const Rational& x, NumberModel model);
+
+}  // namespace packoracle::detail

@@ -165,7 +165,12 @@ PairResult exact_pair(const Polygon& A, const FPoly& fA, const Polygon& B, const
   if (rel == BoundaryRelation::disjoint) {
     // boundaries disjoint: either nested (one outer vertex strictly inside the other) or apart;
     // a vertex in a hole of the other polygon is "outside" (part-in-part is legal).
-    if (locate(A.outer[0], B) != Location::inside && locate(B.outer[0], A) != Location::inside) return r;
+    // (filtered first: a vertex of one is off the other's boundary here, docs/filtered_kernel.md §10)
+    auto inside = [](const Point2& p, const fk::FPoint& fp, const Polygon& P, const FPoly& fP) {
+      const int f = detail::locate_off_boundary(fp, fP);
+      return f == fk::kUnknown ? locate(p, P) == Location::inside : f == 1;
+    };
+    if (!inside(A.outer[0], fA.v[0], B, fB) && !inside(B.outer[0], fB.v[0], A, fA)) return r;
   }
   if (rel == BoundaryRelation::unknown) {
     r.witness = interiors_overlap(A, B);

@@ -36,6 +36,7 @@ FPoly make_fpoly(const Polygon& p) {
   FPoly f;
   auto add_ring = [&](const Ring& r) {
     const int base = static_cast<int>(f.v.size());
+    f.ring_start.push_back(static_cast<int>(f.edges.size()));
     for (const Point2& q : r) f.v.push_back(fk::approx(q));
     const int n = static_cast<int>(r.size());
     for (int i = 0; i < n; ++i) f.edges.push_back({base + i, base + (i + 1) % n});
@@ -50,6 +51,7 @@ FPoly make_fpoly(const Polygon& p) {
 FPoly placed_fpoly(const FPoly& item, int k, const fk::FPoint& t) {
   FPoly f;
   f.edges = item.edges;
+  f.ring_start = item.ring_start;
   f.v.reserve(item.v.size());
   f.box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
   for (const fk::FPoint& q : item.v) {
@@ -86,6 +88,35 @@ BoundaryRelation boundary_relation(const FPoly& A, const FPoly& B) {
     }
   }
   return unknown ? BoundaryRelation::unknown : BoundaryRelation::disjoint;
+}
+
+int locate_off_boundary(const fk::FPoint& p, const FPoly& poly) {
+  const size_t nr = poly.ring_start.size();
+  for (size_t r = 0; r < nr; ++r) {
+    const size_t e0 = static_cast<size_t>(poly.ring_start[r]);
+    const size_t e1 = r + 1 < nr ? static_cast<size_t>(poly.ring_start[r + 1]) : poly.edges.size();
+    int winding = 0;
+    for (size_t k = e0; k < e1; ++k) {
+      const fk::FPoint &a = poly.v[poly.edges[k].first], &b = poly.v[poly.edges[k].second];
+      const int ya = fk::cmp_y(a, p), yb = fk::cmp_y(b, p);  // sign(a.y − p.y), sign(b.y − p.y)
+      if (ya == fk::kUnknown || yb == fk::kUnknown) return fk::kUnknown;
+      // locate's rule: a.y ≤ p.y < b.y with p left of a→b: +1; b.y ≤ p.y < a.y with p right: −1.
+      // Inside that y-span p is not on the edge, so its orientation is not 0.
+      if (ya <= 0 && yb > 0) {
+        const int o = fk::orient(a, b, p);
+        if (o == fk::kUnknown) return fk::kUnknown;
+        winding += o > 0;
+      } else if (ya > 0 && yb <= 0) {
+        const int o = fk::orient(a, b, p);
+        if (o == fk::kUnknown) return fk::kUnknown;
+        winding -= o < 0;
+      }
+    }
+    const bool in_ring = winding != 0;
+    if (r == 0 && !in_ring) return 0;  // outside the outer ring
+    if (r > 0 && in_ring) return 0;    // in a hole
+  }
+  return 1;
 }
 
 }  // namespace packoracle::certify::detail

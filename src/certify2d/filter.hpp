@@ -16,6 +16,7 @@ using FBox = fk::FBox;  // outward-rounded: contains the exact box
 struct FPoly {
   std::vector<fk::FPoint> v;                 // vertices of all rings, concatenated
   std::vector<std::pair<int, int>> edges;    // vertex index pairs (directed, interior on the left)
+  std::vector<int> ring_start;               // first edge of each ring (outer ring first)
   FBox box;
 };
 
@@ -31,5 +32,11 @@ enum class BoundaryRelation {
   unknown,    // some sign could not be certified: use exact predicates
 };
 BoundaryRelation boundary_relation(const FPoly& a, const FPoly& b);
+
+// packoracle::locate(p, polygon) from images, for a point p known NOT to lie on the polygon's
+// boundary (e.g. a vertex of A when boundary_relation(A, B) is disjoint): the same winding rule
+// with every y-comparison and orientation sign certified by fk (docs/filtered_kernel.md §10).
+// Returns 1 (inside), 0 (outside) or fk::kUnknown.
+int locate_off_boundary(const fk::FPoint& p, const FPoly& poly);
 
 }  // namespace packoracle::certify::detail

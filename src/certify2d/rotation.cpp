@@ -28,6 +28,29 @@ Rational to_rational(const mpfr_t x) {
   return q;
 }
 
+// translated(rotated_quarter_turns(p, k), t) in one pass, without the intermediate polygon
+// (issue #12 goal B): the same exact values, rings reserved.
+Polygon quarter_turned_translated(const Polygon& p, int k, const Point2& t) {
+  auto map_ring = [&](const Ring& r) {
+    Ring o;
+    o.reserve(r.size());
+    for (const Point2& v : r) {
+      switch (k) {
+        case 1: o.push_back({t.x - v.y, v.x + t.y}); break;
+        case 2: o.push_back({t.x - v.x, t.y - v.y}); break;
+        case 3: o.push_back({v.y + t.x, t.y - v.x}); break;
+        default: o.push_back({v.x + t.x, v.y + t.y}); break;
+      }
+    }
+    return o;
+  };
+  Polygon q;
+  q.outer = map_ring(p.outer);
+  q.holes.reserve(p.holes.size());
+  for (const Ring& h : p.holes) q.holes.push_back(map_ring(h));
+  return q;
+}
+
 }  // namespace
 
 TrigEnclosure trig_enclosure(const Rational& deg_in, int bits) {
@@ -66,7 +89,7 @@ PlacedShape place(const Polygon& shape, const Rational& rotation_deg, const Poin
   const Rational quarters = r / 90;
   if (quarters.get_den() == 1) {
     const int k = static_cast<int>(quarters.get_num().get_si());
-    out.polygon = translated(k == 0 ? shape : rotated_quarter_turns(shape, k), t);
+    out.polygon = quarter_turned_translated(shape, k, t);
     return out;
   }
   // Midpoint map M = [[c, −s], [s, c]] with c, s the interval midpoints. M has det c²+s² > 0, so

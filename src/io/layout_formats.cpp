@@ -37,6 +37,34 @@ std::string id_text(const Json& v, const std::string& where) {
   throw Error(ErrorCode::wrong_type, where + " must be a string or an integer");
 }
 
+// read_ring / read_point without building a location string per number (issue #12 goal B: those
+// were three allocations per vertex). On any error the ring is read again by read_ring /
+// read_point with the locations, which throw the same typed error.
+const std::string kNoWhere;
+Ring read_ring_quiet(const Json& v, NumberModel m, const std::string& where) {
+  if (!v.is_array()) return read_ring(v, m, where);
+  limits::check_input_size(limits::InputCount::shape_vertices, v.size(), where);
+  Ring r;
+  r.reserve(v.size());
+  try {
+    for (const Json& p : v) {
+      if (!p.is_array() || p.size() != 2) return read_ring(v, m, where);
+      r.push_back({read_number(p[0], m, kNoWhere), read_number(p[1], m, kNoWhere)});
+    }
+  } catch (const Error&) {
+    return read_ring(v, m, where);
+  }
+  return r;
+}
+Point2 read_point_quiet(const Json& v, NumberModel m, const std::string& where) {
+  if (!v.is_array() || v.size() != 2) return read_point(v, m, where);
+  try {
+    return {read_number(v[0], m, kNoWhere), read_number(v[1], m, kNoWhere)};
+  } catch (const Error&) {
+    return read_point(v, m, where);
+  }
+}
+
 bool is_axis_rectangle(const Polygon& p) {
   if (!p.holes.empty() || p.outer.size() != 4) return false;
   const Box2 b = bounding_box(p);
@@ -60,13 +88,13 @@ Polygon read_jagua_shape(const Json& s, NumberModel m, std::optional<long> item,
   const std::string type = require(s, "type", where).get<std::string>();
   const Json& d = require(s, "data", where);
   try {
-    if (type == "simple_polygon") return make_polygon(read_ring(d, m, where + ".data"), {}, item);
+    if (type == "simple_polygon") return make_polygon(read_ring_quiet(d, m, where + ".data"), {}, item);
     if (type == "polygon") {
-      Ring outer = read_ring(require(d, "outer", where + ".data"), m, where + ".data.outer");
+      Ring outer = read_ring_quiet(require(d, "outer", where + ".data"), m, where + ".data.outer");
       std::vector<Ring> holes;
       if (d.contains("inner"))
         for (size_t h = 0; h < d["inner"].size(); ++h)
-          holes.push_back(read_ring(d["inner"][h], m, where + ".data.inner[" + std::to_string(h) + "]"));
+          holes.push_back(read_ring_quiet(d["inner"][h], m, where + ".data.inner[" + std::to_string(h) + "]"));
       limits::check_input_size(limits::InputCount::shape_vertices, limits::shape_vertex_count(outer, holes), where);
       return make_polygon(std::move(outer), std::move(holes), item);
     }
@@ -127,7 +155,7 @@ void read_jagua_placements(const Json& placed, NumberModel m, size_t container, 
     pl.item = static_cast<size_t>(id);
     const Json& tr = require(p, "transformation", w);
     pl.rotation_deg = read_number(require(tr, "rotation", w + ".transformation"), m, w + ".transformation.rotation");
-    pl.translation = read_point(require(tr, "translation", w + ".transformation"), m, w + ".transformation.translation");
+    pl.translation = read_point_quiet(require(tr, "translation", w + ".transformation"), m, w + ".transformation.translation");
     pl.container = container;
     L.placements.push_back(std::move(pl));
   }

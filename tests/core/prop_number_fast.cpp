@@ -65,7 +65,8 @@ std::string gen_literal() {
     const std::string base = *rc::gen::element<std::string>("9223372036854775807", "9223372036854775808", "18446744073709551615",
                                                              "18446744073709551616", "999999999999999999", "1000000000000000000",
                                                              "100000000000000000", "1844674407370955161", "1844674407370955162");
-    const int dot = *rc::gen::inRange(0, static_cast<int>(base.size()) + 1);
+    // half of them without a point (the integer-part accumulator), the rest with one anywhere
+    const int dot = *rc::gen::arbitrary<bool>() ? static_cast<int>(base.size()) : *rc::gen::inRange(0, static_cast<int>(base.size()));
     std::string s = base;
     if (dot < static_cast<int>(base.size())) s.insert(dot == 0 ? 0 : dot, dot == 0 ? "0." : ".");
     return sign + s;
@@ -107,6 +108,9 @@ TEST_CASE("number fast path: hand-written values", "[numbers]") {
   CHECK(to_string(parse_exact("0.0000000000000000001")) == "1/10000000000000000000");
   CHECK(to_string(parse_exact("0.00000000000000000001")) == "1/100000000000000000000");  // k = 20: general path
   CHECK(to_string(parse_exact("1e15")) == "1000000000000000");
+  // 2^64 as digits: the 20th digit would wrap a 64-bit accumulator to 0
+  CHECK(to_string(parse_exact("0.18446744073709551616")) == "17592186044416/95367431640625");
+  CHECK_THROWS_AS(parse_exact("18446744073709551616"), Error);
   CHECK_THROWS_AS(parse_exact("1.0000000000000001e15"), Error);
   CHECK_THROWS_AS(parse_exact("1e16"), Error);
   CHECK(to_string(parse_exact("-0.000e7")) == "0");

@@ -144,6 +144,7 @@ void read_jagua_items(const Json& inst, NumberModel m, Layout& L) {
 
 void read_jagua_placements(const Json& placed, NumberModel m, size_t container, Layout& L, const std::string& where) {
   if (!placed.is_array()) throw Error(ErrorCode::wrong_type, where + " must be an array");
+  L.placements.reserve(L.placements.size() + placed.size());
   for (size_t k = 0; k < placed.size(); ++k) {
     const Json& p = placed[k];
     const std::string w = where + "[" + std::to_string(k) + "]";
@@ -421,8 +422,8 @@ std::vector<Layout> read_layouts(const Json& d, const ReadRequest& rq) {
   try {
     std::vector<Layout> out;
     switch (f) {
-      case InputFormat::packoracle: out = {read_own(d, rq)}; break;
-      case InputFormat::jagua: out = {read_jagua(d, rq)}; break;
+      case InputFormat::packoracle: out.push_back(read_own(d, rq)); break;  // moved (a braced list copies)
+      case InputFormat::jagua: out.push_back(read_jagua(d, rq)); break;
       case InputFormat::frahan: out = read_frahan(d, rq); break;
       default: throw Error(ErrorCode::internal, "unreachable format");
     }

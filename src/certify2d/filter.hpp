@@ -16,10 +16,15 @@ using FBox = fk::FBox;  // outward-rounded: contains the exact box
 struct FPoly {
   std::vector<fk::FPoint> v;                 // vertices of all rings, concatenated
   std::vector<std::pair<int, int>> edges;    // vertex index pairs (directed, interior on the left)
+  std::vector<int> ring_start;               // first edge of each ring (outer ring first)
   FBox box;
 };
 
 FPoly make_fpoly(const Polygon& p);
+// The FPoly of the item placed by k quarter turns then translated by t, from the item's FPoly
+// (issue #12 goal B: no mpq → double conversion per placed vertex). A quarter turn of an image is
+// exact (swap / negate); the translation is fk::translate (docs/filtered_kernel.md §5).
+FPoly placed_fpoly(const FPoly& item, int k, const fk::FPoint& t);
 
 enum class BoundaryRelation {
   disjoint,   // certain: no edge of A meets an edge of B (closed segments)
@@ -27,5 +32,11 @@ enum class BoundaryRelation {
   unknown,    // some sign could not be certified: use exact predicates
 };
 BoundaryRelation boundary_relation(const FPoly& a, const FPoly& b);
+
+// packoracle::locate(p, polygon) from images, for a point p known NOT to lie on the polygon's
+// boundary (e.g. a vertex of A when boundary_relation(A, B) is disjoint): the same winding rule
+// with every y-comparison and orientation sign certified by fk (docs/filtered_kernel.md §11).
+// Returns 1 (inside), 0 (outside) or fk::kUnknown.
+int locate_off_boundary(const fk::FPoint& p, const FPoly& poly);
 
 }  // namespace packoracle::certify::detail

@@ -117,6 +117,12 @@ inline double upper(const Rational& v) {
   return detail::hi(f.x, f.e);
 }
 
+// A double ≤ v (−inf when v is outside the filter's range; issue #12 goal B, certify's rectangle filter).
+inline double lower(const Rational& v) {
+  const FNum f = approx(v);
+  return detail::lo(f.x, f.e);
+}
+
 // Images of p + t and of (a + b)/2 from the images of p, t, a, b (§5).
 inline FPoint translate(const FPoint& p, const FPoint& t) {
   const double x = p.x + t.x, y = p.y + t.y;
@@ -211,7 +217,7 @@ inline int orient3(const FVec3& a, const FVec3& b, const FVec3& c, const FVec3& 
   return sign(dot(cross(sub(b, a), sub(c, a)), sub(d, a)));
 }
 
-// ---- mesh-check self-intersection filter (issue #12, helper h4; docs/filtered_kernel.md §10) ----
+// ---- mesh-check self-intersection filter (issue #12; docs/filtered_kernel.md §10) ----
 // Image of the projection of p that drops coordinate `axis` (0: (y, z), 1: (z, x), 2: (x, y)), so
 // orient() of projected points has the sign of the normal's `axis` component. Exact: no rounding.
 inline FPoint project(const FVec3& p, int axis) {

@@ -35,6 +35,9 @@ struct NfpStats {
 // cracks of O = ∪_i O(fixed_i, moving). The fast path of nfp() and of ifp().
 Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats = nullptr,
                const Box2* clip = nullptr);
+// The same with the crack recovery of unoriented input: every candidate piece and cut point classified
+// (the state before issue #12; for the tests and bench_nfp_scaling).
+Nfp nfp_of_set_classify_all(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats = nullptr);
 // The crack recovery of nfp_of_set, for any open set O with closure `out.closure`: `raw` must
 // contain ∂O and every crack, lie in the closure, and in_open_set(p) decide p ∈ O. Fills
 // out.crack_edges / out.crack_points (docs/nfp_ifp.md §2).

@@ -344,35 +344,59 @@ void normalize_cracks(std::vector<Segment2>& edges, std::vector<Point2>& points)
                points.end());
 }
 
-void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<bool(const Point2&)>& in_open_set,
-                    NfpStats* stats, const Box2* clip) {
-  // 1. candidate segments (meeting the clip box), deduplicated
-  if (clip)
-    raw.erase(std::remove_if(raw.begin(), raw.end(),
-                             [&](const Segment2& s) {
-                               return std::max(s.a.x, s.b.x) < clip->min.x || std::min(s.a.x, s.b.x) > clip->max.x ||
-                                      std::max(s.a.y, s.b.y) < clip->min.y || std::min(s.a.y, s.b.y) > clip->max.y;
-                             }),
-              raw.end());
-  for (Segment2& s : raw)
-    if (lex_less(s.b, s.a)) std::swap(s.a, s.b);
-  std::sort(raw.begin(), raw.end(), [](const Segment2& p, const Segment2& q) {
-    return lex_less(p.a, q.a) || (p.a == q.a && lex_less(p.b, q.b));
-  });
-  raw.erase(std::unique(raw.begin(), raw.end(), [](const Segment2& p, const Segment2& q) { return p.a == q.a && p.b == q.b; }),
-            raw.end());
+namespace {
+
+// ---- crack recovery (docs/nfp_ifp.md §2) ----------------------------------------------------------
+enum Status : char { unknown = -1, boundary = 0, overlap = 1, crack = 2 };
+
+// Candidate segments (deduplicated, a lex< b) with their cuts, and the open set's side: bit 1 = O is
+// locally on the left of a→b, bit 2 = on the left of b→a (0 when the input is not oriented).
+struct Pieces {
   std::vector<CSeg> segs;
-  segs.reserve(raw.size());
-  for (Segment2& s : raw) {
+  std::vector<unsigned char> side;
+};
+
+Pieces make_pieces(std::vector<Segment2> raw, const std::vector<unsigned char>* raw_side, const Box2* clip) {
+  struct RS {
+    Segment2 s;
+    unsigned char side;
+  };
+  std::vector<RS> rs;
+  rs.reserve(raw.size());
+  for (size_t i = 0; i < raw.size(); ++i) {
+    Segment2& s = raw[i];
+    if (clip && (std::max(s.a.x, s.b.x) < clip->min.x || std::min(s.a.x, s.b.x) > clip->max.x ||
+                 std::max(s.a.y, s.b.y) < clip->min.y || std::min(s.a.y, s.b.y) > clip->max.y))
+      continue;
+    unsigned char side = raw_side ? (*raw_side)[i] : 0;
+    if (lex_less(s.b, s.a)) {
+      std::swap(s.a, s.b);
+      side = static_cast<unsigned char>(((side & 1) << 1) | ((side & 2) >> 1));
+    }
+    rs.push_back({std::move(s), side});
+  }
+  std::sort(rs.begin(), rs.end(), [](const RS& p, const RS& q) {
+    return lex_less(p.s.a, q.s.a) || (p.s.a == q.s.a && lex_less(p.s.b, q.s.b));
+  });
+  Pieces out;
+  out.segs.reserve(rs.size());
+  for (size_t i = 0; i < rs.size(); ++i) {
+    if (!out.segs.empty() && out.segs.back().a == rs[i].s.a && out.segs.back().b == rs[i].s.b) {
+      out.side.back() |= rs[i].side;
+      continue;
+    }
+    const Segment2& s = rs[i].s;
     CSeg c{s.a, s.b, dbox(s.a, s.b), abs(s.b.x - s.a.x) >= abs(s.b.y - s.a.y), {}};
     c.cuts.push_back(c.a);
     c.cuts.push_back(c.b);
-    segs.push_back(std::move(c));
+    out.segs.push_back(std::move(c));
+    out.side.push_back(rs[i].side);
   }
-  if (stats) stats->segments = segs.size();
-  const auto t0 = std::chrono::steady_clock::now();
+  return out;
+}
 
-  // 2. mutual intersections (sweep on the filter boxes)
+// Mutual intersections (sweep on the filter boxes), then every segment's cuts sorted along it.
+void cut_all(std::vector<CSeg>& segs) {
   std::vector<size_t> order(segs.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](size_t i, size_t j) { return segs[i].box.x0 < segs[j].box.x0; });
@@ -390,28 +414,50 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
       if (dbox_meet(s.box, t.box)) cut_pair(s, t, &dp[2 * order[oi]], &dp[2 * order[oj]]);
     }
   }
-
-  const auto t1 = std::chrono::steady_clock::now();
-  if (stats) stats->t_cuts += std::chrono::duration<double>(t1 - t0).count();
-  // 3. boundary edges of the closure
-  std::vector<BEdge> bedges;
-  for (const Polygon& p : out.closure) {
-    auto ring = [&](const Ring& r) {
-      for (size_t i = 0; i < r.size(); ++i) bedges.push_back({&r[i], &r[(i + 1) % r.size()], dbox(r[i], r[(i + 1) % r.size()])});
-    };
-    ring(p.outer);
-    for (const Ring& h : p.holes) ring(h);
+  for (CSeg& s : segs) {
+    limits::checkpoint();
+    auto key_less = [&](const Point2& p, const Point2& q) { return s.use_x ? p.x < q.x : p.y < q.y; };
+    std::sort(s.cuts.begin(), s.cuts.end(), key_less);
+    s.cuts.erase(std::unique(s.cuts.begin(), s.cuts.end()), s.cuts.end());
   }
-  auto on_closure_boundary = [&](const Point2& q) {
+}
+
+// Status of open pieces: on ∂closure, or (off it, so in int(closure)) in O or a crack.
+struct PieceClassifier {
+  const std::function<bool(const Point2&)>& in_open_set;
+  NfpStats* stats;
+  std::vector<BEdge> bedges;
+
+  PieceClassifier(const Nfp& out, const std::function<bool(const Point2&)>& f, NfpStats* st) : in_open_set(f), stats(st) {
+    for (const Polygon& p : out.closure) {
+      auto ring = [&](const Ring& r) {
+        for (size_t i = 0; i < r.size(); ++i) bedges.push_back({&r[i], &r[(i + 1) % r.size()], dbox(r[i], r[(i + 1) % r.size()])});
+      };
+      ring(p.outer);
+      for (const Ring& h : p.holes) ring(h);
+    }
+  }
+  bool on_closure_boundary(const Point2& q) const {
     const DBox qb = dbox(q, q);
     for (const BEdge& e : bedges)
       if (dbox_meet(e.box, qb) && on_segment(q, *e.a, *e.b)) return true;
     return false;
-  };
+  }
+  Status piece(const Point2& p, const Point2& q) const {
+    const Point2 mid{(p.x + q.x) / 2, (p.y + q.y) / 2};
+    if (stats) ++stats->pieces;
+    if (on_closure_boundary(mid)) return boundary;
+    if (stats) ++stats->inside_pieces, ++stats->overlap_tests;
+    return in_open_set(mid) ? overlap : crack;
+  }
+  bool point_in_open_set(const Point2& p) const {
+    if (stats) ++stats->candidate_points, ++stats->overlap_tests;
+    return in_open_set(p);
+  }
+};
 
-  // 4. classify the open pieces. Every candidate point lies in the closure (a convolution point is a
-  // contact translation); off ∂closure a piece lies in int(closure): a crack iff not in O.
-  enum Status : char { boundary, overlap, crack };
+// Unoriented input (ifp_hull, diff): every piece and every cut point is classified.
+void classify_all(Nfp& out, std::vector<CSeg>& segs, const PieceClassifier& pc) {
   struct PointInfo {
     Point2 p;
     bool all_overlap;
@@ -419,35 +465,18 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
   std::vector<PointInfo> pts;
   for (CSeg& s : segs) {
     limits::checkpoint();  // issue #13: per-input budget
-    auto key_less = [&](const Point2& p, const Point2& q) { return s.use_x ? p.x < q.x : p.y < q.y; };
-    std::sort(s.cuts.begin(), s.cuts.end(), key_less);
-    s.cuts.erase(std::unique(s.cuts.begin(), s.cuts.end()), s.cuts.end());
     std::vector<Status> st(s.cuts.size() - 1);
     for (size_t i = 0; i + 1 < s.cuts.size(); ++i) {
-      const Point2 mid{(s.cuts[i].x + s.cuts[i + 1].x) / 2, (s.cuts[i].y + s.cuts[i + 1].y) / 2};
-      if (stats) ++stats->pieces;
-      if (on_closure_boundary(mid)) {
-        st[i] = boundary;
-        continue;
-      }
-      if (stats) ++stats->inside_pieces;
-      if (stats) ++stats->overlap_tests;
-      if (in_open_set(mid)) {
-        st[i] = overlap;
-      } else {
-        st[i] = crack;
-        out.crack_edges.push_back({s.cuts[i], s.cuts[i + 1]});
-      }
+      st[i] = pc.piece(s.cuts[i], s.cuts[i + 1]);
+      if (st[i] == crack) out.crack_edges.push_back({s.cuts[i], s.cuts[i + 1]});
     }
     for (size_t i = 0; i < s.cuts.size(); ++i) {
       const bool ok = (i == 0 || st[i - 1] == overlap) && (i + 1 == s.cuts.size() || st[i] == overlap);
       pts.push_back({s.cuts[i], ok});
     }
   }
-
-  // 5. isolated crack points: a cut point all of whose incident pieces are in O lies in
-  // int(closure) (∂closure near it would be made of incident pieces); it is a crack point iff no
-  // overlap there.
+  // a cut point all of whose incident pieces are in O lies in int(closure) (∂closure near it would
+  // be made of incident pieces); it is a crack point iff no overlap there
   std::sort(pts.begin(), pts.end(), [](const PointInfo& a, const PointInfo& b) { return lex_less(a.p, b.p); });
   for (size_t i = 0; i < pts.size();) {
     limits::checkpoint();  // issue #13: per-input budget
@@ -455,18 +484,185 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
     bool ok = true;
     for (; j < pts.size() && pts[j].p == pts[i].p; ++j)
       if (!pts[j].all_overlap) ok = false;
-    if (ok) {
-      if (stats) ++stats->candidate_points;
-      if (stats) ++stats->overlap_tests;
-      if (!in_open_set(pts[i].p)) out.crack_points.push_back(pts[i].p);
+    if (ok && !pc.point_in_open_set(pts[i].p)) out.crack_points.push_back(pts[i].p);
+    i = j;
+  }
+}
+
+// ---- oriented input: classify only where cracks can be (issue #12) --------------------------------
+// Each candidate segment carries the side on which O lies locally (the left of a reduced-convolution
+// segment, oriented like its polygon edge). At a point q ∉ O every contact's open overlap cone lies in
+// the union of the open left half-planes of the segments through q (docs/nfp_ifp.md §2.6). Hence
+//  * a crack piece (no cut inside: every segment through it is collinear) is covered by segments of
+//    BOTH orientations: only coincident antiparallel segments are classified;
+//  * an isolated crack point is a cut point whose oriented segment directions positively span the
+//    plane (not all in one closed half-plane): only those are tested.
+
+// param along a segment's line, increasing from a to b (a lex< b: dx > 0, or dx = 0 and dy > 0)
+inline const Rational& line_param(const CSeg& s, const Point2& p) { return s.a.x != s.b.x ? p.x : p.y; }
+
+void crack_edges_oriented(Nfp& out, const Pieces& pcs, const std::vector<Vec>& dir, const PieceClassifier& pc) {
+  const std::vector<CSeg>& segs = pcs.segs;
+  // runs of parallel segments (all directions lie in the half-plane dx > 0 or dx = 0, dy > 0)
+  std::vector<size_t> order;
+  for (size_t i = 0; i < segs.size(); ++i) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](size_t i, size_t j) { return cross_sign(dir[i], dir[j]) > 0; });
+  for (size_t r0 = 0; r0 < order.size();) {
+    size_t r1 = r0 + 1;
+    unsigned char sides = pcs.side[order[r0]];
+    while (r1 < order.size() && cross_sign(dir[order[r0]], dir[order[r1]]) == 0) sides |= pcs.side[order[r1++]];
+    if (sides != 3) {
+      r0 = r1;
+      continue;
+    }
+    // lines of the run: exact offset cross(d0, a)
+    const Vec& d0 = dir[order[r0]];
+    std::vector<std::pair<Rational, size_t>> lines;
+    for (size_t k = r0; k < r1; ++k) {
+      const CSeg& s = segs[order[k]];
+      lines.push_back({d0.x * s.a.y - d0.y * s.a.x, order[k]});
+    }
+    std::sort(lines.begin(), lines.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+    for (size_t l0 = 0; l0 < lines.size();) {
+      limits::checkpoint();
+      size_t l1 = l0 + 1;
+      unsigned char ls = pcs.side[lines[l0].second];
+      while (l1 < lines.size() && lines[l1].first == lines[l0].first) ls |= pcs.side[lines[l1++].second];
+      if (ls == 3) {
+        // union of the closed parameter intervals of each orientation, then their intersection
+        auto cover = [&](unsigned char bit) {
+          std::vector<std::pair<Rational, Rational>> iv;
+          for (size_t k = l0; k < l1; ++k) {
+            const CSeg& s = segs[lines[k].second];
+            if (pcs.side[lines[k].second] & bit) iv.push_back({line_param(s, s.a), line_param(s, s.b)});
+          }
+          std::sort(iv.begin(), iv.end());
+          std::vector<std::pair<Rational, Rational>> u;
+          for (auto& x : iv)
+            if (!u.empty() && x.first <= u.back().second) u.back().second = std::max(u.back().second, x.second);
+            else u.push_back(std::move(x));
+          return u;
+        };
+        const auto c1 = cover(1), c2 = cover(2);
+        std::vector<std::pair<Rational, Rational>> both;
+        for (size_t i = 0, j = 0; i < c1.size() && j < c2.size();) {
+          const Rational lo = std::max(c1[i].first, c2[j].first), hi = std::min(c1[i].second, c2[j].second);
+          if (lo < hi) both.push_back({lo, hi});
+          if (c1[i].second < c2[j].second) ++i;
+          else ++j;
+        }
+        // the pieces inside `both` (collinear overlapping segments share their pieces there)
+        std::vector<Segment2> cand;
+        for (size_t k = l0; k < l1 && !both.empty(); ++k) {
+          const CSeg& s = segs[lines[k].second];
+          for (size_t i = 0; i + 1 < s.cuts.size(); ++i) {
+            const Rational m = (line_param(s, s.cuts[i]) + line_param(s, s.cuts[i + 1])) / 2;
+            auto it = std::upper_bound(both.begin(), both.end(), m, [](const Rational& v, const auto& b) { return v < b.first; });
+            if (it != both.begin() && m < std::prev(it)->second) cand.push_back({s.cuts[i], s.cuts[i + 1]});
+          }
+        }
+        std::sort(cand.begin(), cand.end(), [](const Segment2& p, const Segment2& q) {
+          return lex_less(p.a, q.a) || (p.a == q.a && lex_less(p.b, q.b));
+        });
+        cand.erase(std::unique(cand.begin(), cand.end(), [](const Segment2& p, const Segment2& q) { return p.a == q.a && p.b == q.b; }),
+                   cand.end());
+        for (const Segment2& c : cand)
+          if (pc.piece(c.a, c.b) == crack) out.crack_edges.push_back(c);
+      }
+      l0 = l1;
+    }
+    r0 = r1;
+  }
+}
+
+// Do the oriented directions (dir[s] for side bit 1, −dir[s] for bit 2) lie in one closed half-plane?
+// (If they do, some direction u has every other one at a cross sign ≥ 0 from it.)
+bool in_closed_half_plane(const std::vector<std::pair<const Vec*, int>>& d) {
+  for (const auto& u : d) {
+    bool all_left = true;
+    for (const auto& v : d)
+      if (u.second * v.second * cross_sign(*u.first, *v.first) < 0) {
+        all_left = false;
+        break;
+      }
+    if (all_left) return true;
+  }
+  return false;
+}
+
+void crack_points_oriented(Nfp& out, const Pieces& pcs, const std::vector<Vec>& dir, const PieceClassifier& pc) {
+  const std::vector<CSeg>& segs = pcs.segs;
+  struct At {
+    const Point2* p;
+    size_t seg, cut;
+  };
+  std::vector<At> at;
+  for (size_t s = 0; s < segs.size(); ++s)
+    for (size_t i = 0; i < segs[s].cuts.size(); ++i) at.push_back({&segs[s].cuts[i], s, i});
+  std::sort(at.begin(), at.end(), [](const At& a, const At& b) { return lex_less(*a.p, *b.p); });
+  std::vector<std::vector<Status>> st(segs.size());
+  auto piece_status = [&](size_t s, size_t i) {
+    if (st[s].empty()) st[s].assign(segs[s].cuts.size() - 1, unknown);
+    if (st[s][i] == unknown) st[s][i] = pc.piece(segs[s].cuts[i], segs[s].cuts[i + 1]);
+    return st[s][i];
+  };
+  std::vector<std::pair<const Vec*, int>> d;
+  for (size_t i = 0; i < at.size();) {
+    limits::checkpoint();  // issue #13: per-input budget
+    size_t j = i;
+    while (j < at.size() && *at[j].p == *at[i].p) ++j;
+    if (j - i >= 2) {
+      d.clear();
+      for (size_t k = i; k < j; ++k) {
+        if (pcs.side[at[k].seg] & 1) d.push_back({&dir[at[k].seg], 1});
+        if (pcs.side[at[k].seg] & 2) d.push_back({&dir[at[k].seg], -1});
+      }
+      if (d.size() >= 3 && !in_closed_half_plane(d) && !pc.point_in_open_set(*at[i].p)) {
+        bool ok = true;  // every incident piece in O: then the point lies in int(closure)
+        for (size_t k = i; k < j && ok; ++k) {
+          const size_t s = at[k].seg, c = at[k].cut;
+          if (c > 0 && piece_status(s, c - 1) != overlap) ok = false;
+          if (ok && c + 1 < segs[s].cuts.size() && piece_status(s, c) != overlap) ok = false;
+        }
+        if (ok) out.crack_points.push_back(*at[i].p);
+      }
     }
     i = j;
+  }
+}
+
+void recover_impl(Nfp& out, std::vector<Segment2> raw, const std::vector<unsigned char>* raw_side,
+                  const std::function<bool(const Point2&)>& in_open_set, NfpStats* stats, const Box2* clip) {
+  Pieces pcs = make_pieces(std::move(raw), raw_side, clip);
+  if (stats) stats->segments = pcs.segs.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  cut_all(pcs.segs);
+  const auto t1 = std::chrono::steady_clock::now();
+  if (stats) stats->t_cuts += std::chrono::duration<double>(t1 - t0).count();
+  const PieceClassifier pc(out, in_open_set, stats);
+  if (!raw_side) {
+    classify_all(out, pcs.segs, pc);
+  } else {
+    std::vector<Vec> dir;
+    dir.reserve(pcs.segs.size());
+    for (const CSeg& s : pcs.segs) dir.push_back(make_vec(s.a, s.b));
+    crack_edges_oriented(out, pcs, dir, pc);
+    crack_points_oriented(out, pcs, dir, pc);
   }
   normalize_cracks(out.crack_edges, out.crack_points);
   if (stats) stats->t_classify += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
 }
 
-Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats, const Box2* clip) {
+}  // namespace
+
+void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<bool(const Point2&)>& in_open_set,
+                    NfpStats* stats, const Box2* clip) {
+  recover_impl(out, std::move(raw), nullptr, in_open_set, stats, clip);
+}
+
+namespace {
+Nfp nfp_of_set_impl(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats, const Box2* clip,
+                     bool classify_all_pieces) {
   const Polygon m = reflected(moving);
   Nfp out;
   const auto t0 = std::chrono::steady_clock::now();
@@ -481,9 +677,21 @@ Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStat
     stats->t_segments += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
   const size_t f0 = g_fallbacks;
-  recover_cracks(out, std::move(raw), [&](const Point2& p) { return overlaps_fast(fs, p); }, stats, clip);
+  // every reduced-convolution segment has O locally on its left (it runs like its polygon edge)
+  const std::vector<unsigned char> side(raw.size(), 1);
+  recover_impl(out, std::move(raw), classify_all_pieces ? nullptr : &side,
+               [&](const Point2& p) { return overlaps_fast(fs, p); }, stats, clip);
   if (stats) stats->full_tests += g_fallbacks - f0;
   return out;
+}
+
+}  // namespace
+
+Nfp nfp_of_set(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats, const Box2* clip) {
+  return nfp_of_set_impl(fixed, moving, stats, clip, false);
+}
+Nfp nfp_of_set_classify_all(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats) {
+  return nfp_of_set_impl(fixed, moving, stats, nullptr, true);
 }
 
 }  // namespace detail

@@ -76,24 +76,29 @@ const std::vector<Xf>& transforms() {
 }  // namespace
 
 TEST_CASE("nfp cracks: tab sliding in a slot of its exact width (non-dyadic scales, slanted)", "[nfp][cracks]") {
-  // A: [0,5]×[0,3] with the slot [2,2+w]×[1,3] open at the top; B: the tab [0,w]×[0,4]. Crack: B's
-  // bottom-left corner runs along x = 2, y ∈ [1, 3] (B+t fits the slot; above, it leaves it).
-  for (const Rational w : {Rational(1), Rational(2, 3), Rational(5, 7)})
-    for (const Xf& f : transforms()) {
-      const Polygon a = poly(f, {{0, 0}, {5, 0}, {5, 3}, {2 + w, 3}, {2 + w, 1}, {2, 1}, {2, 3}, {0, 3}});
-      const Polygon b = poly(f, {{0, 0}, {w, 0}, {w, 4}, {0, 4}});
-      const Nfp n = nfp(a, b);
-      INFO("w = " << to_string(w) << ", scale " << to_string(f.s) << ", cos " << to_string(f.c));
-      // hand-derived: translations f.vec((2, y)) for y ∈ (1, 3) are cracks (no overlap, inside closure)
-      for (const Rational y : {Rational(1), Rational(3, 2), Rational(7, 3), Rational(3)}) {
-        const Point2 t = f.vec({2, y});
-        CHECK_FALSE(overlaps(a, b, t));
-        CHECK(on_crack_edge(n, t));
+  // A: [0,5]×[0,3] with the slot [2,2+w]×[1,3] open at the top, the block right of it cut down to
+  // height h; B: the tab [0,w]×[0,4]. Crack: B's bottom-left corner runs along x = 2, y ∈ [1, h]
+  // (B+t fits the slot; above, it leaves it). With h = 5/2 the two walls give collinear antiparallel
+  // convolution segments of different lengths (no segment carries both orientations itself).
+  for (const Rational h : {Rational(3), Rational(5, 2)})
+    for (const Rational w : {Rational(1), Rational(2, 3), Rational(5, 7)})
+      for (const Xf& f : transforms()) {
+        const Polygon a = poly(f, {{0, 0}, {5, 0}, {5, h}, {2 + w, h}, {2 + w, 1}, {2, 1}, {2, 3}, {0, 3}});
+        const Polygon b = poly(f, {{0, 0}, {w, 0}, {w, 4}, {0, 4}});
+        const Nfp n = nfp(a, b);
+        INFO("h = " << to_string(h) << ", w = " << to_string(w) << ", scale " << to_string(f.s) << ", cos "
+                    << to_string(f.c));
+        // hand-derived: translations f.vec((2, y)) for y ∈ [1, h] are cracks (no overlap, inside closure)
+        for (const Rational y : {Rational(1), Rational(3, 2), Rational(7, 3), h}) {
+          const Point2 t = f.vec({2, y});
+          CHECK_FALSE(overlaps(a, b, t));
+          CHECK(on_crack_edge(n, t));
+        }
+        CHECK(overlaps(a, b, f.vec({2, Rational(1, 2)})));  // below: B pokes into the slot floor
+        CHECK_FALSE(on_crack_edge(n, f.vec({2, Rational(7, 2)})));  // above: B is free, outside the closure
+        if (h < 3) CHECK_FALSE(on_crack_edge(n, f.vec({2, Rational(11, 4)})));  // free to the right: ∂closure
+        check_reference(a, b, n);
       }
-      CHECK(overlaps(a, b, f.vec({2, Rational(1, 2)})));  // below: B pokes into the slot floor
-      CHECK_FALSE(on_crack_edge(n, f.vec({2, Rational(7, 2)})));  // above: B is free at the top, on ∂closure
-      check_reference(a, b, n);
-    }
 }
 
 TEST_CASE("nfp cracks: isolated points from vertex-edge contacts only, no antiparallel pair", "[nfp][cracks]") {

@@ -2,7 +2,9 @@
 // and without a hole, and a comb against a unit square, each case in a forked child with a time
 // limit (a slow case does not block the table) and its peak memory (getrusage ru_maxrss of the
 // child). Peer in the same run: CGAL::minkowski_sum_2 (reduced convolution, Epeck), closure only,
-// in its own child too. The digest column (FNV-1a of the exact output: closure rings, crack edges,
+// in its own child too; and the same binary with every candidate piece classified
+// (detail::nfp_of_set_classify_all, the crack recovery before issue #12: the BEFORE column of the same
+// run; a row "differs" is printed if its output is not identical). The digest column (FNV-1a of the exact output: closure rings, crack edges,
 // crack points) lets two builds be compared for byte-identical results.
 //
 // Usage: bench_nfp_scaling [--sizes 50,100,...] [--limit SECONDS] [--cases star,star_hole,comb]

@@ -4,6 +4,7 @@ Oracles: hand-derived exact values (a strip nest whose bottom-left placements an
 follow by hand, a cube dropped by exactly 5/2, static equilibrium of a block: Σ forces = its
 weight), the CLI's own stdout (byte identity of to_json()), typed errors for bad input.
 """
+import decimal
 import json
 import os
 import subprocess
@@ -74,7 +75,7 @@ def test_nest_to_json_is_the_cli_stdout(name):
     r = po.nest(path)
     assert r.report.verdict == po.Verdict.feasible
     with open(path) as f:
-        doc = json.load(f)
+        doc = json.load(f, parse_float=decimal.Decimal)  # a Python float is its binary64 value (docs/python.md)
     r_doc = po.nest(doc, source=path)  # the dict read by the same reader: the same document
     assert r_doc.to_json() == r.to_json()
     if not CLI:

@@ -215,13 +215,25 @@ void split_ring_at_repeats(Ring r, std::vector<Ring>& out) {
   }
   if (r.size() >= 3 && sgn(twice_signed_area(r)) != 0) out.push_back(std::move(r));
 }
+
+bool visits_a_vertex_twice(const Ring& r) {
+  std::vector<const Point2*> v;
+  v.reserve(r.size());
+  for (const Point2& q : r) v.push_back(&q);
+  std::sort(v.begin(), v.end(), [](const Point2* a, const Point2* b) { return lex_less(*a, *b); });
+  for (size_t k = 0; k + 1 < v.size(); ++k)
+    if (*v[k] == *v[k + 1]) return true;
+  return false;
+}
 }  // namespace
 
 std::vector<Polygon> split_pinched(const Polygon& p) {
+  // the common case (every Boolean result goes through here): nothing to cut, no area computed
+  if (!visits_a_vertex_twice(p.outer) && std::none_of(p.holes.begin(), p.holes.end(), visits_a_vertex_twice))
+    return {p};
   std::vector<Ring> loops;
   split_ring_at_repeats(p.outer, loops);
   for (const Ring& h : p.holes) split_ring_at_repeats(h, loops);
-  if (loops.size() == 1 + p.holes.size() && sgn(twice_signed_area(loops[0])) > 0) return {p};
   std::vector<Polygon> faces;
   std::vector<Rational> areas;
   std::vector<Ring> holes;

@@ -5,25 +5,28 @@ import tempfile
 
 from . import _core
 from ._core import (NestResult, NestOptions, NestStats, PlacedPart, UnplacedPart, UnplacedReason,  # noqa: F401
-                    OrderSummary, OrderKind, NestRule, LayoutKind, SettleReport, SettleStone, Contact, ContactOther,
+                    OrderSummary, OrderKind, NestRule, NestMode, LayoutKind, SettleReport, SettleStone, Contact, ContactOther,
                     ContactKind, StabilityReport, StabilityVerdict, StabilityOptions, StoneBalance, PyramidLp)
 from ._documents import dumps
 
 __all__ = ["NestResult", "NestOptions", "NestStats", "PlacedPart", "UnplacedPart", "UnplacedReason", "OrderSummary",
-           "OrderKind", "NestRule", "LayoutKind", "SettleReport", "SettleStone", "Contact", "ContactOther",
+           "OrderKind", "NestRule", "NestMode", "LayoutKind", "SettleReport", "SettleStone", "Contact", "ContactOther",
            "ContactKind", "StabilityReport", "StabilityVerdict", "StabilityOptions", "StoneBalance", "PyramidLp",
            "nest", "settle", "stability"]
 
 
 def nest(instance, input_format="auto", numbers="decimal", rule=None, spacing=0, margin=0, orders=1, seed=1, jobs=1,
-         budget=0, angle_bits=24, source="<instance>"):
+         budget=0, angle_bits=24, mode="bottom-left", kappa="1/4", tolerance=None, source="<instance>"):
     """Nests an instance exactly (`packoracle nest`, docs/nest.md) and returns a NestResult:
     placements (exact translations, rotations, placed polygons), unplaced, utilization,
     strip_length / density (strips), complete, and report (the in-process certify Report).
     ``instance``: a file path or an instance dict (jagua-rs/sparrow, Frahan or packoracle layout),
     named ``source`` in the result (and, without a "name" key, named by source's file stem as the CLI
-    names a file). Options as the CLI's (rule "xy" | "yx", budget = --budget)."""
-    args = (input_format, numbers, rule or "", spacing, margin, int(orders), int(seed), int(jobs), float(budget), int(angle_bits))
+    names a file). Options as the CLI's (rule "xy" | "yx", budget = --budget; mode "bottom-left" |
+    "boundary", kappa and tolerance as --kappa / --tolerance of boundary mode, docs/nest.md §9;
+    tolerance=None is not given, as without --tolerance)."""
+    args = (input_format, numbers, rule or "", spacing, margin, int(orders), int(seed), int(jobs), float(budget), int(angle_bits),
+            mode, kappa, tolerance)
     if isinstance(instance, (str, bytes, os.PathLike)):
         return _core._nest_file(os.fsdecode(instance), *args, "")
     if not isinstance(instance, dict) and not hasattr(instance, "to_doc"):

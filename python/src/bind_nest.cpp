@@ -30,6 +30,7 @@ PACKORACLE_PY_BIND(nest) {
       .value("strip", certify::LayoutKind::strip).value("sheet", certify::LayoutKind::sheet)
       .value("bins", certify::LayoutKind::bins);
   pyb::enum_<n::Rule>(m, "NestRule").value("yx", n::Rule::yx).value("xy", n::Rule::xy);
+  pyb::enum_<n::Mode>(m, "NestMode").value("bottom_left", n::Mode::bottom_left).value("boundary", n::Mode::boundary);
   pyb::enum_<n::OrderKind>(m, "OrderKind")
       .value("area", n::OrderKind::area).value("perimeter", n::OrderKind::perimeter)
       .value("bbox_area", n::OrderKind::bbox_area).value("longest_edge", n::OrderKind::longest_edge)
@@ -39,11 +40,12 @@ PACKORACLE_PY_BIND(nest) {
       .value("not_tried", n::UnplacedReason::not_tried);
   pyb::class_<n::Options>(m, "NestOptions", "the options echoed in a NestResult")
       RON(n::Options, rule) RON(n::Options, spacing) RON(n::Options, margin) RON(n::Options, orders)
-      RON(n::Options, seed) RON(n::Options, jobs) RON(n::Options, time_limit) RON(n::Options, angle_bits);
+      RON(n::Options, seed) RON(n::Options, jobs) RON(n::Options, time_limit) RON(n::Options, angle_bits)
+      RON(n::Options, mode) RON(n::Options, kappa) RON(n::Options, tolerance);
   pyb::class_<n::PlacedPart>(m, "PlacedPart")
       RON(n::PlacedPart, item) RON(n::PlacedPart, copy) RON(n::PlacedPart, rotation_deg) RON(n::PlacedPart, exact_angle)
       RON(n::PlacedPart, cos_t) RON(n::PlacedPart, sin_t) RON(n::PlacedPart, translation) RON(n::PlacedPart, container)
-      RON(n::PlacedPart, dimension) RON(n::PlacedPart, placed);
+      RON(n::PlacedPart, dimension) RON(n::PlacedPart, placed) RON(n::PlacedPart, by_boundary);
   pyb::class_<n::UnplacedPart>(m, "UnplacedPart")
       RON(n::UnplacedPart, item) RON(n::UnplacedPart, copy) RON(n::UnplacedPart, reason);
   pyb::class_<n::OrderSummary>(m, "OrderSummary")
@@ -53,7 +55,8 @@ PACKORACLE_PY_BIND(nest) {
   pyb::class_<n::Stats>(m, "NestStats")
       RON(n::Stats, steps) RON(n::Stats, rotations_tried) RON(n::Stats, rotations_pruned) RON(n::Stats, feasible_calls)
       RON(n::Stats, nfp_computed) RON(n::Stats, nfp_reused) RON(n::Stats, obstacles_skipped)
-      RON(n::Stats, undecided_candidates);
+      RON(n::Stats, undecided_candidates) RON(n::Stats, boundary_candidates) RON(n::Stats, boundary_placements)
+      RON(n::Stats, boundary_fallbacks) RON(n::Stats, rim_full_skips);
   pyb::class_<NestRun>(m, "NestResult", "the typed result of nest (nest.hpp; docs/nest.md)")
       RON(NestRun, kind) RON(NestRun, rule) RON(NestRun, options) RON(NestRun, placements) RON(NestRun, unplaced)
       RON(NestRun, complete) RON(NestRun, budget_exhausted) RON(NestRun, chosen_order) RON(NestRun, orders)
@@ -74,11 +77,12 @@ PACKORACLE_PY_BIND(nest) {
                (r.strip_length ? ", strip_length=" + to_string(*r.strip_length) : std::string()) + ")";
       });
 
-  // path: the instance file; rule "" = the default; spacing / margin already exact (read under
-  // `numbers` as the CLI's --spacing / --margin).
+  // path: the instance file; rule "" = the default; spacing / margin / tolerance already exact (read
+  // under `numbers` as the CLI's --spacing / --margin / --tolerance; kappa as --kappa, exactly).
   m.def("_nest_file", [](const std::string& path, const std::string& input_format, const std::string& numbers,
                          const std::string& rule, const Rational& spacing, const Rational& margin, int orders,
-                         unsigned long long seed, int jobs, double budget, int angle_bits, const std::string& source) {
+                         unsigned long long seed, int jobs, double budget, int angle_bits, const std::string& mode,
+                         const Rational& kappa, const std::optional<Rational>& tolerance, const std::string& source) {
     const NumberModel model = model_of(numbers);
     const certify::InputFormat format = certify::parse_input_format(input_format);
     if (!rule.empty() && rule != "xy" && rule != "yx")
@@ -87,6 +91,8 @@ PACKORACLE_PY_BIND(nest) {
     if (jobs < 1 || jobs > 256) throw Error(ErrorCode::invalid_argument, "jobs must be in 1..256");
     if (angle_bits < 4 || angle_bits > 200) throw Error(ErrorCode::invalid_argument, "angle_bits must be in 4..200");
     if (!(budget >= 0)) throw Error(ErrorCode::invalid_argument, "budget must be >= 0");
+    if (mode != "bottom-left" && mode != "boundary")
+      throw Error(ErrorCode::invalid_argument, "mode must be \"bottom-left\" or \"boundary\", not \"" + mode + "\"");
     n::Options opt;
     if (rule == "xy") opt.rule = n::Rule::xy;
     if (rule == "yx") opt.rule = n::Rule::yx;
@@ -97,6 +103,9 @@ PACKORACLE_PY_BIND(nest) {
     opt.jobs = jobs;
     opt.time_limit = budget;
     opt.angle_bits = angle_bits;
+    opt.mode = mode == "boundary" ? n::Mode::boundary : n::Mode::bottom_left;
+    opt.kappa = kappa;  // nest() refuses kappa < 0, tolerance < 0 and tolerance outside boundary mode
+    if (tolerance) opt.tolerance = apply_number_model(*tolerance, model);
     return released([&] {
       NestRun run;
       run.instance = n::read_instance(path, format, model);

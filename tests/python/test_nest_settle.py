@@ -97,6 +97,40 @@ def test_nest_typed_errors():
         po.nest(strip_instance(), spacing="nan")
 
 
+def test_nest_boundary_mode_tolerance_hand_derived():
+    # docs/nest.md §9, the fixture of tests/cli/nest.case.sh: the bar's top edge is recessed 1/10
+    # between its feet. By hand: tau = 0.1 (read as 1/10) counts the recess, contact 9 >= kappa·per(B)
+    # = 51/20 + sqrt(17)/2 ~ 4.61: placed by the rim rule; tau = 0.05: contact 3, a bottom-left fallback.
+    path = os.path.join(NEST, "sheet_recess.frahan.json")
+    r = po.nest(path, mode="boundary", tolerance="0.1")
+    assert r.options.mode == po.NestMode.boundary and r.options.tolerance == F(1, 10)
+    assert r.options.kappa == F(1, 4)
+    assert [p.by_boundary for p in r.placements] == [True] and r.stats.boundary_placements == 1
+    assert r.report.verdict == po.Verdict.feasible
+    r2 = po.nest(path, mode="boundary", tolerance=F(1, 20))
+    assert [p.by_boundary for p in r2.placements] == [False] and r2.stats.boundary_fallbacks == 1
+    # kappa 0 accepts any contact: the tau = 1/20 contact 3 is now enough
+    r3 = po.nest(path, mode="boundary", tolerance="1/20", kappa=0)
+    assert [p.by_boundary for p in r3.placements] == [True]
+    assert po.nest(path).options.tolerance is None  # not given: not echoed
+    if CLI:
+        for opts, res in (([], r), (["--tolerance", "0.05"], r2), (["--tolerance", "1/20", "--kappa", "0"], r3)):
+            if not opts:
+                opts = ["--tolerance", "0.1"]
+            out = subprocess.run([CLI, "nest", path, "--mode", "boundary", *opts, "--quiet"], capture_output=True,
+                                 text=True)
+            assert out.returncode in (0, 1), out.stderr
+            assert out.stdout == res.to_json()
+    with pytest.raises(po.InvalidArgument):
+        po.nest(path, tolerance="1/10")  # tolerance outside boundary mode
+    with pytest.raises(po.InvalidArgument):
+        po.nest(path, mode="boundary", tolerance="-1/10")
+    with pytest.raises(po.InvalidArgument):
+        po.nest(path, mode="boundary", kappa=-1)
+    with pytest.raises(po.InvalidArgument):
+        po.nest(path, mode="rim")
+
+
 def cube_scene(z):
     return {"container": {"box": {"min": [0, 0, 0], "max": [4, 4, 10]}},
             "stones": [{"id": "c", "mesh": "cube.off", "pose": {"translation": [1, 1, z]}}]}

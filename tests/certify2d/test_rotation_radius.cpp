@@ -6,6 +6,7 @@
 #include <rapidcheck/catch.h>
 #include <mpfr.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -25,43 +26,55 @@ struct Mp {
   ~Mp() { mpfr_clear(v); }
 };
 
-// |R_θ v + t − q| with R_θ at `prec` bits (round to nearest), returned as a double upper bound
-// of the true distance (the rounding error, ~2^-prec·(|v| + |t|), is added).
-double true_shift(const Rational& deg, const Point2& v, const Point2& t, const Point2& q, mpfr_prec_t prec) {
+// An upper bound of |R_θ v + t − q| with R_θ at `prec` bits (round to nearest), into `out` (precision
+// `prec`): the rounding error, ~2^-prec·(|v| + |t|), is added.
+void true_shift_up(mpfr_t out, const Rational& deg, const Point2& v, const Point2& t, const Point2& q, mpfr_prec_t prec) {
   Mp pi(prec), x(prec), c(prec), s(prec), a(prec), b(prec), dx(prec), dy(prec), tmp(prec);
   mpfr_const_pi(pi.v, MPFR_RNDN);
   const Rational ratio = deg / 180;
   mpfr_mul_q(x.v, pi.v, ratio.get_mpq_t(), MPFR_RNDN);
   mpfr_cos(c.v, x.v, MPFR_RNDN);
   mpfr_sin(s.v, x.v, MPFR_RNDN);
-  auto coord = [&](mpfr_t out, const mpfr_t m1, const Rational& u, const mpfr_t m2, const Rational& w, int sign,
+  auto coord = [&](mpfr_t res, const mpfr_t m1, const Rational& u, const mpfr_t m2, const Rational& w, int sign,
                    const Rational& tt, const Rational& qq) {
     mpfr_mul_q(a.v, m1, u.get_mpq_t(), MPFR_RNDN);
     mpfr_mul_q(b.v, m2, w.get_mpq_t(), MPFR_RNDN);
-    if (sign < 0) mpfr_sub(out, a.v, b.v, MPFR_RNDN);
-    else mpfr_add(out, a.v, b.v, MPFR_RNDN);
+    if (sign < 0) mpfr_sub(res, a.v, b.v, MPFR_RNDN);
+    else mpfr_add(res, a.v, b.v, MPFR_RNDN);
     const Rational d = tt - qq;
     mpfr_set_q(tmp.v, d.get_mpq_t(), MPFR_RNDN);
-    mpfr_add(out, out, tmp.v, MPFR_RNDN);
+    mpfr_add(res, res, tmp.v, MPFR_RNDN);
   };
   coord(dx.v, c.v, v.x, s.v, v.y, -1, t.x, q.x);  // cos·x − sin·y + t_x − q_x
   coord(dy.v, s.v, v.x, c.v, v.y, +1, t.y, q.y);  // sin·x + cos·y + t_y − q_y
-  mpfr_hypot(tmp.v, dx.v, dy.v, MPFR_RNDU);
+  mpfr_hypot(out, dx.v, dy.v, MPFR_RNDU);
   const double slack = std::ldexp(std::fabs(v.x.get_d()) + std::fabs(v.y.get_d()) + std::fabs(t.x.get_d()) + std::fabs(t.y.get_d()) + 1, -static_cast<int>(prec) + 8);
-  return mpfr_get_d(tmp.v, MPFR_RNDU) + slack;
+  mpfr_add_d(out, out, slack, MPFR_RNDU);
 }
 
-// radius ≥ true shift at every vertex (compared in doubles with the shift rounded up: the
-// radius is ~2^-bits·|v| while the oracle error is ~2^-4bits·|v|).
+// The same bound as a double, rounded up.
+double true_shift(const Rational& deg, const Point2& v, const Point2& t, const Point2& q, mpfr_prec_t prec) {
+  Mp up(prec);
+  true_shift_up(up.v, deg, v, t, q, prec);
+  return mpfr_get_d(up.v, MPFR_RNDU);
+}
+
+// radius ≥ true shift at every vertex, compared EXACTLY (the oracle's upper bound against the
+// rational radius): the radius is ~2^-bits·|v| while the oracle error is ~2^-4bits·|v|. Comparing
+// in doubles was too coarse: at 10^-18 degrees the radius of (1, 0) exceeds the shift by ~10^-40
+// only, less than an ulp of 2^-65 (fresh seed 8).
+bool radius_covers(const PlacedShape& ps, const Rational& deg, const Point2& v, const Point2& t, const Point2& q, int bits) {
+  const mpfr_prec_t prec = 4 * bits + 64;
+  Mp up(prec);
+  true_shift_up(up.v, deg, v, t, q, prec);
+  return mpfr_cmp_q(up.v, ps.radius.get_mpq_t()) <= 0;
+}
+
 void check_radius(const Polygon& shape, const Rational& deg, const Point2& t, int bits) {
   const PlacedShape ps = place(shape, deg, t, bits);
   RC_ASSERT(!ps.exact);
   RC_ASSERT(ps.polygon.outer.size() == shape.outer.size());
-  const double r = ps.radius.get_d();
-  for (size_t k = 0; k < shape.outer.size(); ++k) {
-    const double shift = true_shift(deg, shape.outer[k], t, ps.polygon.outer[k], 4 * bits + 64);
-    RC_ASSERT(shift <= r);
-  }
+  for (size_t k = 0; k < shape.outer.size(); ++k) RC_ASSERT(radius_covers(ps, deg, shape.outer[k], t, ps.polygon.outer[k], bits));
 }
 
 // A coordinate that reaches hard cases: 0, small and huge integers, binary64-read decimals.
@@ -116,6 +129,31 @@ TEST_CASE("rotation radius: the former bound misses the shift of (0, 1000) at 0.
   const PlacedShape ps = place(tri, Q("0.5"), o, bits);
   CHECK(ps.radius.get_d() >= shift);
   CHECK(ps.radius == (hc + hs) * 1001);  // max over the vertices of (h_c + h_s)(|x| + |y|)
+}
+
+TEST_CASE("rotation radius: 10^-18 degrees at 64 bits, where a double comparison was too coarse", "[certify][rotation]") {
+  // The shrunk counterexample of fresh seed 8: the unit triangle at 10^-18 degrees (as -360 + 10^-18),
+  // t = 0, 64 bits. At (1, 0) the radius (h_c + h_s)·1 and the true shift agree to about 10^-40, so
+  // both round to the double 2^-65 ≈ 2.71051e-20 and `shift <= r` in doubles failed; exactly, the
+  // radius covers the shift.
+  const int bits = 64;
+  const Rational deg = Rational(-360) + Q("1/1000000000000000000");
+  const Point2 o{Rational(0), Rational(0)};
+  const Polygon tri = make_polygon({o, {Rational(1), Rational(0)}, {Rational(0), Rational(1)}}, {});
+  const PlacedShape ps = place(tri, deg, o, bits);
+  REQUIRE(!ps.exact);
+  for (size_t k = 0; k < 3; ++k) CHECK(radius_covers(ps, deg, tri.outer[k], o, ps.polygon.outer[k], bits));
+  // the old double comparison fails here: exactly, the radius exceeds the shift by ~2.4·10^-38 only
+  // (8.7·10^-19 of itself), and the shift rounded up passes the radius rounded to nearest
+  const Point2 e{Rational(1), Rational(0)};
+  const size_t k1 = static_cast<size_t>(std::find(tri.outer.begin(), tri.outer.end(), e) - tri.outer.begin());
+  const double shift = true_shift(deg, e, o, ps.polygon.outer[k1], 4 * bits + 64);
+  INFO("shift " << shift << ", radius " << ps.radius.get_d());
+  CHECK_FALSE(shift <= ps.radius.get_d());
+  // the exact comparison can fail: the radius less 10^-17 of itself misses the shift at (1, 0)
+  PlacedShape tight = ps;
+  tight.radius -= ps.radius * Q("1/100000000000000000");
+  CHECK_FALSE(radius_covers(tight, deg, e, o, ps.polygon.outer[k1], bits));
 }
 
 TEST_CASE("rotation radius bounds the true displacement (MPFR at 4x the bits)", "[property][rotation]") {

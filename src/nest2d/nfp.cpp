@@ -16,6 +16,7 @@
 #include "packoracle/predicates.hpp"
 #include "src/core/filtered_kernel.hpp"
 #include "src/geom2d/internal.hpp"
+#include "src/geom2d/prepared.hpp"
 #include "src/nest2d/nest_internal.hpp"
 #include "packoracle/resource_limits.hpp"
 
@@ -197,10 +198,11 @@ struct FixedSet {
   const Polygon* moving;
   DPoly dm;                                // the moving polygon at the origin
   std::vector<std::vector<Point2>> mids;   // exact edge midpoints of the moving rings, at the origin
+  std::vector<PreparedPolygon> prep;       // the fixed polygons prepared once for the full direct test
 };
 
 FixedSet make_fixed_set(const std::vector<Polygon>& fixed, const Polygon& moving) {
-  FixedSet fs{&fixed, {}, &moving, make_dpoly(moving), {}};
+  FixedSet fs{&fixed, {}, &moving, make_dpoly(moving), {}, {}};
   auto ring_mids = [&](const Ring& r) {
     std::vector<Point2> m;
     for (size_t i = 0; i < r.size(); ++i) {
@@ -213,6 +215,7 @@ FixedSet make_fixed_set(const std::vector<Polygon>& fixed, const Polygon& moving
   ring_mids(moving.outer);
   for (const Ring& h : moving.holes) ring_mids(h);
   for (const Polygon& p : fixed) fs.d.push_back(make_dpoly(p));
+  for (const Polygon& p : fixed) fs.prep.push_back(prepare(p));
   return fs;
 }
 
@@ -300,11 +303,15 @@ bool overlaps_fast(const FixedSet& fs, const Point2& p) {
         if (locate_f(q, dm) == Location::inside) return true;
   }
   std::optional<Polygon> moved;  // the exact translate, only for the full direct test
+  std::optional<PreparedPolygon> pm;
   for (size_t k = 0; k < fs.d.size(); ++k) {
     if (!dbox_meet(fs.d[k].box, dm.box)) continue;
     ++g_fallbacks;
-    if (!moved) moved = translated(*fs.moving, p);
-    if (interiors_overlap((*fs.polys)[k], *moved)) return true;
+    if (!moved) {
+      moved = translated(*fs.moving, p);
+      pm = prepare(*moved);
+    }
+    if (interiors_overlap(fs.prep[k], *pm)) return true;
   }
   return false;
 }

@@ -5,7 +5,8 @@
 // in its own child too; and the same binary with every candidate piece classified
 // (detail::nfp_of_set_classify_all, the crack recovery before issue #12: the BEFORE column of the same
 // run; a row "differs" is printed if its output is not identical). The digest column (FNV-1a of the exact output: closure rings, crack edges,
-// crack points) lets two builds be compared for byte-identical results.
+// crack points) lets two builds be compared for byte-identical results. The nfp cell's phases
+// (detail::NfpStats: CGAL closure, cut pass, piece / point classification) are printed beside it.
 //
 // Usage: bench_nfp_scaling [--sizes 50,100,...] [--limit SECONDS] [--cases star,star_hole,comb]
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -183,9 +184,9 @@ std::string nfp_job(const Polygon& a, const Polygon& b, bool classify_all) {
     for (const Ring& h : p.holes) verts += h.size();
   }
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%zu | %zu / %zu | %zu / %zu / %zu | %s", verts, n.crack_edges.size(),
-                n.crack_points.size(), st.segments, st.pieces, st.overlap_tests,
-                digest(reg.faces, n.crack_edges, n.crack_points).c_str());
+  std::snprintf(buf, sizeof buf, "%zu | %zu / %zu | %zu / %zu / %zu / %zu | %.3f / %.3f / %.3f | %s", verts,
+                n.crack_edges.size(), n.crack_points.size(), st.segments, st.pieces, st.overlap_tests, st.full_tests,
+                st.t_closure, st.t_cuts, st.t_classify, digest(reg.faces, n.crack_edges, n.crack_points).c_str());
   return buf;
 }
 std::string cgal_job(const Polygon& a, const Polygon& b) {
@@ -219,9 +220,9 @@ int main(int argc, char** argv) {
                "per cell, limit "
             << limit << " s\n\n";
   std::cout << "| case | vertices | packoracle nfp s | peak MB | all pieces classified (before) s | peak MB | CGAL closure "
-               "s | peak MB | nfp/CGAL | closure vertices | crack edges / points | segments / pieces / overlap tests | "
-               "digest |\n";
-  std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---|\n";
+               "s | peak MB | nfp/CGAL | closure vertices | crack edges / points | segments / pieces / overlap tests / full "
+               "direct tests | closure / cut pass / classification s | digest |\n";
+  std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---|---|\n";
   for (const std::string& c : cases)
     for (const std::string& s : sizes) {
       const int n = std::stoi(s);
@@ -237,17 +238,17 @@ int main(int argc, char** argv) {
       const Run ro = run_child([&] { return nfp_job(a, b, true); }, limit);
       const Run rc = run_child([&] { return cgal_job(a, b); }, limit);
       std::string ratio = rn.finished && rc.finished ? bench::fmt(rn.seconds / rc.seconds, 2) : "—";
-      std::string info = rn.finished ? rn.info : "— | — | — | —";
-      std::string info_old = ro.finished ? ro.info : "— | — | — | —";
+      std::string info = rn.finished ? rn.info : "— | — | — | — | —";
+      std::string info_old = ro.finished ? ro.info : "— | — | — | — | —";
       std::cout << "| " << c << " | " << n << " | " << cell(rn, limit) << " | " << cell(ro, limit) << " | "
                 << cell(rc, limit) << " | " << ratio << " | " << info << " |" << std::endl;
       if (ro.finished && rn.finished && ro.info.substr(0, ro.info.find(" | ")) + ro.info.substr(ro.info.rfind(" | ")) !=
                                             rn.info.substr(0, rn.info.find(" | ")) + rn.info.substr(rn.info.rfind(" | ")))
-        std::cout << "| **differs from all-pieces classification**: " << info_old << " | | | | | | | | | | | |" << std::endl;
+        std::cout << "| **differs from all-pieces classification**: " << info_old << " | | | | | | | | | | | | |" << std::endl;
       if (c == "comb") {
         const Run ri = run_child([&] { return ifp_job(a, b); }, limit);
         std::cout << "| comb ifp (sheet = comb) | " << n << " | " << cell(ri, limit) << " | | | | | | "
-                  << (ri.finished ? ri.info : "—") << " | | |" << std::endl;
+                  << (ri.finished ? ri.info : "—") << " | | | |" << std::endl;
       }
     }
   return 0;

@@ -188,35 +188,6 @@ static bool boxes_overlap_closed(const Box2& a, const Box2& b) {
   return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
 }
 
-// Pieces of each edge of `p`, split at the vertices of `q` lying on it; calls visit(midpoint, edge)
-// for every piece; stops when visit returns a value.
-template <class Visit>
-static std::optional<Point2> for_each_piece(const Polygon& p, const Polygon& q, Visit visit) {
-  const auto qe = edges_of(q);
-  std::vector<const Point2*> qv;
-  for (const Edge& e : qe) qv.push_back(e.a);
-  const Box2 qbox = bounding_box(q);
-  for (const Edge& e : edges_of(p)) {
-    const Point2 &a = *e.a, &b = *e.b;
-    Box2 ebox{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
-    if (!boxes_overlap_closed(ebox, qbox)) continue;
-    // parameters along the edge, measured on the dominant axis
-    const bool use_x = abs(b.x - a.x) >= abs(b.y - a.y);
-    const Rational len = use_x ? b.x - a.x : b.y - a.y;
-    std::vector<Rational> ts{Rational(0), Rational(1)};
-    for (const Point2* v : qv)
-      if (on_segment(*v, a, b)) ts.push_back(((use_x ? v->x : v->y) - (use_x ? a.x : a.y)) / len);
-    std::sort(ts.begin(), ts.end());
-    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
-    for (size_t i = 0; i + 1 < ts.size(); ++i) {
-      const Rational t = (ts[i] + ts[i + 1]) / 2;
-      Point2 m{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-      if (auto w = visit(m, e)) return w;
-    }
-  }
-  return std::nullopt;
-}
-
 std::optional<Point2> interiors_overlap(const Polygon& a, const Polygon& b) {
   if (!boxes_overlap_open(bounding_box(a), bounding_box(b))) return std::nullopt;
   return detail::interiors_overlap(detail::prepare(a), detail::prepare(b));
@@ -382,7 +353,7 @@ Location locate(const Point2& p, const fk::FPoint& fp, const PreparedPolygon& q)
   return Location::inside;
 }
 
-std::optional<Point2> interiors_overlap(const PreparedPolygon& pa, const PreparedPolygon& pb) {
+std::optional<Point2> interiors_overlap(const PreparedPolygon& pa, const PreparedPolygon& pb, bool witness) {
   const Polygon &a = *pa.poly, &b = *pb.poly;
   if (!boxes_overlap_open(pa.exact_box, pb.exact_box)) return std::nullopt;
   // 1. transversal crossings, the first in (edge of a, edge of b) order
@@ -390,6 +361,7 @@ std::optional<Point2> interiors_overlap(const PreparedPolygon& pa, const Prepare
     if (cross_properly_c(pa, ij.first, pb, ij.second)) {
       const Edge &e = pa.edges[ij.first], &f = pb.edges[ij.second];
       const Point2 x = proper_crossing_point(*e.a, *e.b, *f.a, *f.b);
+      if (!witness) return x;
       if (auto w = witness_near(x, a, b)) return w;
       throw Error(ErrorCode::internal, "interiors_overlap: crossing witness not found");
     }
@@ -413,6 +385,7 @@ std::optional<Point2> interiors_overlap(const PreparedPolygon& pa, const Prepare
         }
       }
       if (!overlap) return std::nullopt;
+      if (!witness) return m;
       if (auto w = witness_near(m, a, b)) return w;
       throw Error(ErrorCode::internal, "interiors_overlap: boundary witness not found");
     });
@@ -482,21 +455,26 @@ Ring convex_hull(std::vector<Point2> pts) {
   return h;
 }
 
-bool contains(const Polygon& a, const Polygon& b) {
-  for (const Edge& f : edges_of(b))
-    if (locate(*f.a, a) == Location::outside) return false;
-  for (const Edge& e : edges_of(a))
-    for (const Edge& f : edges_of(b))
-      if (segments_cross_properly(*e.a, *e.b, *f.a, *f.b)) return false;
-  if (for_each_piece(b, a, [&](const Point2& m, const Edge&) -> std::optional<Point2> {
-        if (locate(m, a) == Location::outside) return m;
+bool contains(const Polygon& a, const Polygon& b) { return detail::contains(detail::prepare(a), detail::prepare(b)); }
+
+namespace detail {
+bool contains(const PreparedPolygon& pa, const PreparedPolygon& pb) {
+  for (size_t i = 0; i < pb.edges.size(); ++i)
+    if (locate(*pb.edges[i].a, pb.fa[i], pa) == Location::outside) return false;
+  for (const auto& ij : box_pairs(pa.ebox, pa.ex, pb.ebox, pb.ex))
+    if (cross_properly_c(pa, ij.first, pb, ij.second)) return false;
+  if (for_each_piece_c(pb, pa, [&](const Point2& m, std::uint32_t) -> std::optional<Point2> {
+        if (locate(m, fk::approx(m), pa) == Location::outside) return m;
         return std::nullopt;
       }))
     return false;
   // ∂B ⊆ A now; a hole of A is either wholly inside int B (then B ⊄ A) or wholly outside it.
-  for (const Ring& h : a.holes)
-    if (locate(detail::interior_point(h), b) == Location::inside) return false;
+  for (const Ring& h : pa.poly->holes) {
+    const Point2 q = interior_point(h);
+    if (locate(q, fk::approx(q), pb) == Location::inside) return false;
+  }
   return true;
 }
+}  // namespace detail
 
 }  // namespace packoracle

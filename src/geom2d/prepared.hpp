@@ -25,8 +25,12 @@ struct PreparedPolygon {
 PreparedPolygon prepare(const Polygon& p);
 
 // = interiors_overlap(*a.poly, *b.poly), the same witness (the same search order), with box
-// culling and cached images.
-std::optional<Point2> interiors_overlap(const PreparedPolygon& a, const PreparedPolygon& b);
+// culling and cached images. With witness = false the answer is the same but the point returned is
+// only the crossing or boundary point that proves the overlap (not inside both; no witness search).
+std::optional<Point2> interiors_overlap(const PreparedPolygon& a, const PreparedPolygon& b, bool witness = true);
+
+// = contains(*a.poly, *b.poly): B ⊆ A as closed sets.
+bool contains(const PreparedPolygon& a, const PreparedPolygon& b);
 
 // locate(p, *q.poly) with the image fp of p (every sign exact; filters on the cached images).
 Location locate(const Point2& p, const fk::FPoint& fp, const PreparedPolygon& q);

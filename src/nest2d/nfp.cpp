@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -126,27 +127,40 @@ DPt dpt(const Point2& q) { return {&q, fk::approx(q)}; }
 int orient_f(const DPt& a, const DPt& b, const DPt& c) {
   const int s = fk::orient(a.f, b.f, c.f);
   if (s != fk::kUnknown) return s;
-  if (!a.off && !b.off && !c.off) return orientation(*a.p, *b.p, *c.p);
+  if (!a.off && !b.off && !c.off) return fk::orientation(*a.p, *b.p, *c.p, a.f, b.f, c.f);  // no second approx
   return orientation({exact_x(a), exact_y(a)}, {exact_x(b), exact_y(b)}, {exact_x(c), exact_y(c)});
 }
-// sign of a.y − q.y, exact when the filter cannot tell
-int cmp_y(const DPt& a, const DPt& q) {
-  const int s = fk::cmp_y(a.f, q.f);
-  return s != fk::kUnknown ? s : cmp(exact_y(a), exact_y(q));
+// The exact point behind d (*d.p itself, or the translate built once into buf).
+inline const Point2& exact_pt(const DPt& d, std::optional<Point2>& buf) {
+  if (!d.off) return *d.p;
+  if (!buf) buf = Point2{d.p->x + d.off->x, d.p->y + d.off->y};
+  return *buf;
 }
-Location locate_ring_f(const DPt& q, const std::vector<DPt>& r) {
+// = locate(q, ring r). An edge whose box lies wholly above, below or left of q's box neither holds q
+// nor changes the winding number of the ray to the right (issue #12: most edges of a large ring are
+// dismissed on doubles); q's exact translate is built at most once.
+Location locate_ring_f(const DPt& q, const std::vector<DPt>& r, const std::vector<fk::FBox>* boxes) {
+  const fk::FBox qb = fk::box(q.f);
+  std::optional<Point2> qbuf;
   int winding = 0;
   for (size_t i = 0; i < r.size(); ++i) {
     const DPt& a = r[i];
     const DPt& b = r[(i + 1) % r.size()];
-    const int ay = cmp_y(a, q), by = cmp_y(b, q);
+    const fk::FBox eb = boxes ? (*boxes)[i] : fk::box(a.f, b.f);
+    if (eb.y0 > qb.y1 || eb.y1 < qb.y0 || eb.x1 < qb.x0) continue;
+    std::optional<Point2> abuf, bbuf;
+    int ay = fk::cmp_y(a.f, q.f), by = fk::cmp_y(b.f, q.f);
+    if (ay == fk::kUnknown) ay = cmp(exact_pt(a, abuf).y, exact_pt(q, qbuf).y);
+    if (by == fk::kUnknown) by = cmp(exact_pt(b, bbuf).y, exact_pt(q, qbuf).y);
     if (ay > 0 && by > 0) continue;
-    if (ay < 0 && by < 0) {
-      continue;
+    if (ay < 0 && by < 0) continue;
+    int o = 0;  // a horizontal edge at q's height (ay = by = 0) is collinear with q
+    if (ay != 0 || by != 0) {
+      o = fk::orient(a.f, b.f, q.f);
+      if (o == fk::kUnknown) o = orientation(exact_pt(a, abuf), exact_pt(b, bbuf), exact_pt(q, qbuf));
     }
-    const int o = orient_f(a, b, q);
-    if (o == 0 && ay * by <= 0) {
-      const Rational ax = exact_x(a), bx = exact_x(b), qx = exact_x(q);
+    if (o == 0 && ay * by <= 0 && !(eb.x1 < qb.x0 || qb.x1 < eb.x0)) {
+      const Rational &ax = exact_pt(a, abuf).x, &bx = exact_pt(b, bbuf).x, &qx = exact_pt(q, qbuf).x;
       if (std::min(ax, bx) <= qx && qx <= std::max(ax, bx)) return Location::boundary;
     }
     if (ay <= 0) {
@@ -160,16 +174,18 @@ Location locate_ring_f(const DPt& q, const std::vector<DPt>& r) {
 struct DPoly {
   std::vector<std::vector<DPt>> rings;  // outer first
   DBox box;
+  std::vector<std::vector<fk::FBox>> eboxes;  // edge boxes per ring (empty: computed on the fly)
 };
 // outward-rounded box of the exact points (issue #14: a probe box must contain its exact point)
 inline DBox dpt_box(const DPt& a, const DPt& b) { return fk::box(a.f, b.f); }
 Location locate_f(const DPt& q, const DPoly& poly) {
   const DBox qb = dpt_box(q, q);
   if (!dbox_meet(qb, poly.box)) return Location::outside;
-  const Location outer = locate_ring_f(q, poly.rings[0]);
+  auto boxes = [&](size_t h) { return poly.eboxes.empty() ? nullptr : &poly.eboxes[h]; };
+  const Location outer = locate_ring_f(q, poly.rings[0], boxes(0));
   if (outer != Location::inside) return outer;
   for (size_t h = 1; h < poly.rings.size(); ++h) {
-    const Location l = locate_ring_f(q, poly.rings[h]);
+    const Location l = locate_ring_f(q, poly.rings[h], boxes(h));
     if (l == Location::boundary) return Location::boundary;
     if (l == Location::inside) return Location::outside;
   }
@@ -180,7 +196,10 @@ DPoly make_dpoly(const Polygon& p) {
   auto ring = [&](const Ring& r) {
     std::vector<DPt> v;
     for (const Point2& q : r) v.push_back(dpt(q));
+    std::vector<fk::FBox> eb;
+    for (size_t i = 0; i < v.size(); ++i) eb.push_back(dpt_box(v[i], v[(i + 1) % v.size()]));
     d.rings.push_back(std::move(v));
+    d.eboxes.push_back(std::move(eb));
   };
   ring(p.outer);
   for (const Ring& h : p.holes) ring(h);
@@ -311,7 +330,7 @@ bool overlaps_fast(const FixedSet& fs, const Point2& p) {
       moved = translated(*fs.moving, p);
       pm = prepare(*moved);
     }
-    if (interiors_overlap(fs.prep[k], *pm)) return true;
+    if (interiors_overlap(fs.prep[k], *pm, false)) return true;  // no witness needed
   }
   return false;
 }
@@ -597,16 +616,33 @@ bool in_closed_half_plane(const std::vector<std::pair<const Vec*, int>>& d) {
   return false;
 }
 
+// FNV-1a over the limbs of the canonical numerators and denominators: equal points, equal hashes.
+std::uint64_t point_hash(const Point2& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](mpz_srcptr z) {
+    h = (h ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(z->_mp_size))) * 1099511628211ull;
+    for (size_t i = 0, n = mpz_size(z); i < n; ++i) h = (h ^ static_cast<std::uint64_t>(mpz_getlimbn(z, i))) * 1099511628211ull;
+  };
+  mix(p.x.get_num_mpz_t());
+  mix(p.x.get_den_mpz_t());
+  mix(p.y.get_num_mpz_t());
+  mix(p.y.get_den_mpz_t());
+  return h;
+}
+
 void crack_points_oriented(Nfp& out, const Pieces& pcs, const std::vector<Vec>& dir, const PieceClassifier& pc) {
   const std::vector<CSeg>& segs = pcs.segs;
   struct At {
     const Point2* p;
     size_t seg, cut;
+    std::uint64_t h;  // hash of the exact point
   };
   std::vector<At> at;
   for (size_t s = 0; s < segs.size(); ++s)
-    for (size_t i = 0; i < segs[s].cuts.size(); ++i) at.push_back({&segs[s].cuts[i], s, i});
-  std::sort(at.begin(), at.end(), [](const At& a, const At& b) { return lex_less(*a.p, *b.p); });
+    for (size_t i = 0; i < segs[s].cuts.size(); ++i) at.push_back({&segs[s].cuts[i], s, i, point_hash(segs[s].cuts[i])});
+  // group equal points: by hash, exact order only on equal hashes (issue #12: sorting every cut point
+  // by lex_less cost cross-multiplications; the crack points are sorted by normalize_cracks anyway)
+  std::sort(at.begin(), at.end(), [](const At& a, const At& b) { return a.h < b.h || (a.h == b.h && lex_less(*a.p, *b.p)); });
   std::vector<std::vector<Status>> st(segs.size());
   auto piece_status = [&](size_t s, size_t i) {
     if (st[s].empty()) st[s].assign(segs[s].cuts.size() - 1, unknown);

@@ -90,6 +90,22 @@ std::optional<Point2> ref_interiors_overlap(const Polygon& a, const Polygon& b) 
   return std::nullopt;
 }
 
+bool ref_contains(const Polygon& a, const Polygon& b) {
+  for (const Edge& f : edges_of(b))
+    if (locate(*f.a, a) == Location::outside) return false;
+  for (const Edge& e : edges_of(a))
+    for (const Edge& f : edges_of(b))
+      if (segments_cross_properly(*e.a, *e.b, *f.a, *f.b)) return false;
+  if (ref_for_each_piece(b, a, [&](const Point2& m, const Edge&) -> std::optional<Point2> {
+        if (locate(m, a) == Location::outside) return m;
+        return std::nullopt;
+      }))
+    return false;
+  for (const Ring& h : a.holes)
+    if (locate(detail::interior_point(h), b) == Location::inside) return false;
+  return true;
+}
+
 // ---- generators --------------------------------------------------------------------------------
 Rational pow2(int k) {
   Rational r(1);
@@ -229,6 +245,27 @@ TEST_CASE("property: fast interiors_overlap equals the all-pairs test and the ex
     const auto r2 = ref_interiors_overlap(c.b, c.a);
     RC_ASSERT(bool(w2) == bool(r2));
     if (w2) RC_ASSERT(*w2 == *r2);
+  });
+}
+
+TEST_CASE("property: fast contains equals the all-pairs test and the exact area", "[property]") {
+  rc::prop("contains_fast", [] {
+    const Case c = *gen_case();
+    // B ⊆ A ⟺ area(A ∩ B) = area(B) for regular closed sets; the sheet-like case: A = B's
+    // bounding box grown by 0 or 1, or the comb / star itself
+    const bool box_sheet = *rc::gen::arbitrary<bool>();
+    Polygon a = c.a;
+    if (box_sheet) {
+      const Box2 bb = bounding_box(c.b);
+      const Rational g = *rc::gen::arbitrary<bool>() ? Rational(0) : Rational(1);
+      a = make_polygon({{bb.min.x - g, bb.min.y - g}, {bb.max.x + g, bb.min.y - g}, {bb.max.x + g, bb.max.y + g},
+                        {bb.min.x - g, bb.max.y + g}}, {});
+    }
+    const bool in = contains(a, c.b);
+    RC_CLASSIFY(in, "contained");
+    RC_ASSERT(in == ref_contains(a, c.b));
+    RC_ASSERT(in == (intersection_area(a, c.b) == area(c.b)));
+    RC_ASSERT(contains(c.b, a) == ref_contains(c.b, a));
   });
 }
 

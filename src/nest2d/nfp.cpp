@@ -35,6 +35,11 @@ Vec make_vec(const Point2& a, const Point2& b) {
   v.f = fk::approx(Point2{v.x, v.y});
   return v;
 }
+Vec vec_of(Rational x, Rational y) {
+  Vec v{std::move(x), std::move(y), {}};
+  v.f = fk::approx(Point2{v.x, v.y});
+  return v;
+}
 int cross_sign(const Vec& a, const Vec& b) {
   const int s = fk::cross(a.f, b.f);
   return s != fk::kUnknown ? s : sgn(a.x * b.y - a.y * b.x);
@@ -661,10 +666,92 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
 }
 
 namespace {
+
+// ---- convex fast path (issue #8 "Benchmarks", issue #12 goal 1; docs/nfp_ifp.md §2.7) -------------
+// A hole-free validated polygon (CCW, simple) is convex iff no vertex turns right (exact signs).
+bool convex_hole_free(const Polygon& p) {
+  if (!p.holes.empty()) return false;
+  const Ring& r = p.outer;
+  const size_t n = r.size();
+  for (size_t i = 0; i < n; ++i)
+    if (orientation(r[(i + n - 1) % n], r[i], r[(i + 1) % n]) < 0) return false;
+  return true;
+}
+
+// Angle of a non-zero vector in [0, 2π): half 0 = [0, π), half 1 = [π, 2π).
+int half_of(const Vec& v) { return (sgn(v.y) > 0 || (sgn(v.y) == 0 && sgn(v.x) > 0)) ? 0 : 1; }
+// sign of angle(u) − angle(w), exact (same half: the angles differ by less than π)
+int angle_cmp(const Vec& u, const Vec& w) {
+  const int hu = half_of(u), hw = half_of(w);
+  if (hu != hw) return hu < hw ? -1 : 1;
+  return -cross_sign(u, w);
+}
+
+// Edge vectors of a convex CCW ring from its bottom-left vertex (lexicographic (y, x) minimum): their
+// angles increase in [0, 2π) (the outgoing edge there points into [0, π), the incoming into (π, 2π)).
+size_t bottom_left_index(const Ring& r) {
+  size_t s = 0;
+  for (size_t i = 1; i < r.size(); ++i)
+    if (bottom_left_less(r[i], r[s])) s = i;
+  return s;
+}
+std::vector<Vec> edges_from(const Ring& r, size_t s) {
+  std::vector<Vec> e;
+  e.reserve(r.size());
+  for (size_t k = 0; k < r.size(); ++k) e.push_back(make_vec(r[(s + k) % r.size()], r[(s + k + 1) % r.size()]));
+  return e;
+}
+
+// A ⊕ M for convex hole-free A, M: the edge sequences merged by angle (equal angles summed, runs of
+// one direction merged), from a_bl + m_bl. The ring is CCW, starts at its bottom-left vertex and has
+// no straight vertex: the vertex set CGAL's sum has after drop_collinear.
+Polygon convex_sum(const Polygon& a, const Polygon& m) {
+  const size_t sa = bottom_left_index(a.outer), sm = bottom_left_index(m.outer);
+  const std::vector<Vec> ea = edges_from(a.outer, sa), em = edges_from(m.outer, sm);
+  std::vector<Vec> e;
+  e.reserve(ea.size() + em.size());
+  auto push = [&](Vec v) {
+    if (!e.empty() && cross_sign(e.back(), v) == 0 && dot_sign(e.back(), v) > 0) {
+      e.back() = vec_of(e.back().x + v.x, e.back().y + v.y);
+      return;
+    }
+    e.push_back(std::move(v));
+  };
+  for (size_t i = 0, j = 0; i < ea.size() || j < em.size();) {
+    const int c = i == ea.size() ? 1 : j == em.size() ? -1 : angle_cmp(ea[i], em[j]);
+    if (c < 0) push(ea[i++]);
+    else if (c > 0) push(em[j++]);
+    else {
+      push(vec_of(ea[i].x + em[j].x, ea[i].y + em[j].y));
+      ++i, ++j;
+    }
+  }
+  Polygon out;
+  out.outer.reserve(e.size());
+  Point2 v = add(a.outer[sa], m.outer[sm]);
+  for (size_t k = 0; k + 1 < e.size(); ++k) {
+    Point2 next{v.x + e[k].x, v.y + e[k].y};
+    out.outer.push_back(std::move(v));
+    v = std::move(next);
+  }
+  out.outer.push_back(v);
+  if (e.size() < 3 || Point2{v.x + e.back().x, v.y + e.back().y} != out.outer.front())
+    throw Error(ErrorCode::internal, "convex_sum: the merged edge sequence does not close");
+  return out;
+}
+
 Nfp nfp_of_set_impl(const std::vector<Polygon>& fixed, const Polygon& moving, NfpStats* stats, const Box2* clip,
                      bool classify_all_pieces) {
   const Polygon m = reflected(moving);
   Nfp out;
+  // convex A and B: int(A ⊕ −B) = int A ⊕ int(−B), so O is the interior of the closure and there is
+  // no crack and no isolated point; the recovery is skipped (the classify-all path keeps it: the tests' oracle)
+  if (!classify_all_pieces && fixed.size() == 1 && convex_hole_free(fixed[0]) && convex_hole_free(m)) {
+    const auto tc = std::chrono::steady_clock::now();
+    out.closure.push_back(convex_sum(fixed[0], m));
+    if (stats) stats->t_closure += std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
+    return out;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   out.closure = minkowski_closure(fixed, m);
   const auto t1 = std::chrono::steady_clock::now();

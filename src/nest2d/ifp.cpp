@@ -39,9 +39,17 @@ bool is_box(const Polygon& s) {
   return area(s) == (b.max.x - b.min.x) * (b.max.y - b.min.y);
 }
 
-void verify(const Region& r, const Polygon& sheet, const Polygon& moving, const char* what) {
+// Every vertex of r places B inside S. On a box sheet B+p ⊆ S ⟺ bbox(B)+p ⊆ S (exact comparisons,
+// no translated copy: the per-step cost of the rectangle fast path, issue #8 "Benchmarks").
+void verify(const Region& r, const Polygon& sheet, const Polygon& moving, const char* what, bool sheet_is_box) {
+  const Box2 sb = bounding_box(sheet), bb = bounding_box(moving);
+  auto inside = [&](const Point2& p) {
+    if (sheet_is_box)
+      return sb.min.x <= bb.min.x + p.x && bb.max.x + p.x <= sb.max.x && sb.min.y <= bb.min.y + p.y && bb.max.y + p.y <= sb.max.y;
+    return contains(sheet, translated(moving, p));
+  };
   auto check = [&](const Point2& p) {
-    if (!contains(sheet, translated(moving, p)))
+    if (!inside(p))
       throw Error(ErrorCode::internal, std::string(what) + ": vertex (" + to_string(p.x) + ", " + to_string(p.y) +
                                            ") of the result does not place the part inside the sheet");
   };
@@ -110,9 +118,10 @@ Region ifp_generic(const Polygon& sheet, const Polygon& moving) {
 }  // namespace detail
 
 Region ifp(const Polygon& sheet, const Polygon& moving) {
-  Region r = is_box(sheet) ? box_range(bounding_box(sheet), bounding_box(moving)) : detail::ifp_generic(sheet, moving);
+  const bool box = is_box(sheet);
+  Region r = box ? box_range(bounding_box(sheet), bounding_box(moving)) : detail::ifp_generic(sheet, moving);
   canonicalize(r);
-  verify(r, sheet, moving, "ifp");
+  verify(r, sheet, moving, "ifp", box);
   return r;
 }
 

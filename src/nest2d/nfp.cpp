@@ -668,13 +668,18 @@ void recover_cracks(Nfp& out, std::vector<Segment2> raw, const std::function<boo
 namespace {
 
 // ---- convex fast path (issue #8 "Benchmarks", issue #12 goal 1; docs/nfp_ifp.md §2.7) -------------
-// A hole-free validated polygon (CCW, simple) is convex iff no vertex turns right (exact signs).
+// A hole-free validated polygon (CCW, simple) is convex iff no vertex turns right (exact signs); a
+// straight vertex must not reverse (no spike), and convex_sum checks that the ring winds once.
 bool convex_hole_free(const Polygon& p) {
   if (!p.holes.empty()) return false;
   const Ring& r = p.outer;
   const size_t n = r.size();
-  for (size_t i = 0; i < n; ++i)
-    if (orientation(r[(i + n - 1) % n], r[i], r[(i + 1) % n]) < 0) return false;
+  for (size_t i = 0; i < n; ++i) {
+    const Point2 &a = r[(i + n - 1) % n], &b = r[i], &c = r[(i + 1) % n];
+    const int o = orientation(a, b, c);
+    if (o < 0) return false;
+    if (o == 0 && sgn((b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y)) <= 0) return false;
+  }
   return true;
 }
 
@@ -701,13 +706,21 @@ std::vector<Vec> edges_from(const Ring& r, size_t s) {
   for (size_t k = 0; k < r.size(); ++k) e.push_back(make_vec(r[(s + k) % r.size()], r[(s + k + 1) % r.size()]));
   return e;
 }
+// the angles never decrease along the sequence: the ring turns through 2π exactly once
+bool winds_once(const std::vector<Vec>& e) {
+  for (size_t k = 0; k + 1 < e.size(); ++k)
+    if (angle_cmp(e[k], e[k + 1]) > 0) return false;
+  return true;
+}
 
 // A ⊕ M for convex hole-free A, M: the edge sequences merged by angle (equal angles summed, runs of
 // one direction merged), from a_bl + m_bl. The ring is CCW, starts at its bottom-left vertex and has
 // no straight vertex: the vertex set CGAL's sum has after drop_collinear.
-Polygon convex_sum(const Polygon& a, const Polygon& m) {
+// Empty when a ring does not wind once (not convex: the general path decides).
+std::optional<Polygon> convex_sum(const Polygon& a, const Polygon& m) {
   const size_t sa = bottom_left_index(a.outer), sm = bottom_left_index(m.outer);
   const std::vector<Vec> ea = edges_from(a.outer, sa), em = edges_from(m.outer, sm);
+  if (!winds_once(ea) || !winds_once(em)) return std::nullopt;
   std::vector<Vec> e;
   e.reserve(ea.size() + em.size());
   auto push = [&](Vec v) {
@@ -748,9 +761,12 @@ Nfp nfp_of_set_impl(const std::vector<Polygon>& fixed, const Polygon& moving, Nf
   // no crack and no isolated point; the recovery is skipped (the classify-all path keeps it: the tests' oracle)
   if (!classify_all_pieces && fixed.size() == 1 && convex_hole_free(fixed[0]) && convex_hole_free(m)) {
     const auto tc = std::chrono::steady_clock::now();
-    out.closure.push_back(convex_sum(fixed[0], m));
-    if (stats) stats->t_closure += std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
-    return out;
+    std::optional<Polygon> sum = convex_sum(fixed[0], m);
+    if (sum) {
+      out.closure.push_back(std::move(*sum));
+      if (stats) stats->t_closure += std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
+      return out;
+    }
   }
   const auto t0 = std::chrono::steady_clock::now();
   out.closure = minkowski_closure(fixed, m);

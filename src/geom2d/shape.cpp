@@ -6,6 +6,7 @@
 
 #include "packoracle/error.hpp"
 #include "packoracle/predicates.hpp"
+#include "src/core/filtered_kernel.hpp"
 #include "src/geom2d/internal.hpp"
 
 namespace packoracle {
@@ -48,50 +49,84 @@ struct CleanRing {
 
 std::string point_text(const Point2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
 
-CleanRing clean(const Ring& given) {
+// Drops repeated consecutive vertices and a closing copy of the first, in place (the ring is moved
+// in: no vertex copy, issue #12 goal B).
+CleanRing clean(Ring given) {
   CleanRing c;
+  c.source_index.reserve(given.size());
+  size_t k = 0;  // vertices kept so far, in given[0, k)
   for (size_t i = 0; i < given.size(); ++i) {
-    if (!c.ring.empty() && c.ring.back() == given[i]) continue;
-    c.ring.push_back(given[i]);
+    if (k > 0 && given[k - 1] == given[i]) continue;
+    if (k != i) given[k] = std::move(given[i]);
     c.source_index.push_back(static_cast<long>(i));
+    ++k;
   }
-  while (c.ring.size() > 1 && c.ring.front() == c.ring.back()) {
-    c.ring.pop_back();
+  given.resize(k);
+  while (given.size() > 1 && given.front() == given.back()) {
+    given.pop_back();
     c.source_index.pop_back();
   }
+  c.ring = std::move(given);
   return c;
 }
 
+// The validation is filtered (issue #12 goal B; docs/certify2d.md §4): every sign comes from the
+// one filtered kernel (src/core/filtered_kernel.hpp) where its bound proves it, else exactly.
+
+// sign of twice_signed_area(r): the fk image of the shoelace sum (docs/filtered_kernel.md §8).
+int area_sign(const Ring& r, const std::vector<fk::FPoint>& f) {
+  const size_t n = r.size();
+  fk::FNum s{0, 0};
+  for (size_t i = 0; i < n; ++i) {
+    const fk::FPoint &a = f[i], &b = f[(i + 1) % n];
+    s = fk::add(s, fk::sub(fk::mul({a.x, a.ex}, {b.y, b.ey}), fk::mul({a.y, a.ey}, {b.x, b.ex})));
+  }
+  const int g = fk::sign(s);
+  return g != fk::kUnknown ? g : sgn(twice_signed_area(r));
+}
+
+// check_simple's test of edges a < b: adjacent edges fold back (collinear, same side of the shared
+// vertex); others meet as closed segments. A certified nonzero orientation (adjacent) or both ends
+// of one edge certified on one side of the other's line (others) answers "no"; else exact.
+bool edges_bad(const Ring& r, const std::vector<fk::FPoint>& f, size_t a, size_t b) {
+  const size_t n = r.size(), a1 = (a + 1) % n, b1 = (b + 1) % n;
+  if (b == a + 1 || (a == 0 && b == n - 1)) {
+    const size_t s = (b == a + 1) ? a1 : a, p = (b == a + 1) ? a : a1, q = (b == a + 1) ? b1 : b;
+    const int o = fk::orient(f[p], f[s], f[q]);
+    if (o == 1 || o == -1) return false;
+    const Point2 &ps = r[p], &ss = r[s], &qs = r[q];
+    return orientation(ps, ss, qs) == 0 && (ps.x - ss.x) * (qs.x - ss.x) + (ps.y - ss.y) * (qs.y - ss.y) > 0;
+  }
+  const int o1 = fk::orient(f[a], f[a1], f[b]), o2 = fk::orient(f[a], f[a1], f[b1]);
+  if (o1 != fk::kUnknown && o1 == o2) return false;
+  const int o3 = fk::orient(f[b], f[b1], f[a]), o4 = fk::orient(f[b], f[b1], f[a1]);
+  if (o3 != fk::kUnknown && o3 == o4) return false;
+  return segments_intersect(r[a], r[a1], r[b], r[b1]);
+}
+
 // Throws self_intersection naming the first offending vertex: two non-adjacent edges that meet,
-// or two adjacent edges that fold back over each other.
-void check_simple(const CleanRing& c, std::optional<long> item, const std::string& ring_name) {
+// or two adjacent edges that fold back over each other. Sweep over the edges' outward fk boxes:
+// edges that meet have meeting exact boxes, so meeting outward boxes; every bad pair is tested and
+// the first (a, then b) is the one the exact sweep found.
+void check_simple(const CleanRing& c, const std::vector<fk::FPoint>& f, std::optional<long> item,
+                  const std::string& ring_name) {
   const Ring& r = c.ring;
   const size_t n = r.size();
+  std::vector<fk::FBox> box(n);
+  for (size_t i = 0; i < n; ++i) box[i] = fk::box(f[i], f[(i + 1) % n]);
   std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  auto xmin = [&](size_t i) { return std::min(r[i].x, r[(i + 1) % n].x); };
-  auto xmax = [&](size_t i) { return std::max(r[i].x, r[(i + 1) % n].x); };
-  std::vector<Rational> lo(n), hi(n);
-  for (size_t i = 0; i < n; ++i) lo[i] = xmin(i), hi[i] = xmax(i);
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return lo[a] < lo[b] || (lo[a] == lo[b] && a < b); });
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return box[a].x0 < box[b].x0 || (box[a].x0 == box[b].x0 && a < b); });
   struct Hit { size_t i, j; };
   std::optional<Hit> first;
   for (size_t oi = 0; oi < n; ++oi) {
     const size_t i = order[oi];
-    for (size_t oj = oi + 1; oj < n && lo[order[oj]] <= hi[i]; ++oj) {
-      size_t a = std::min(i, order[oj]), b = std::max(i, order[oj]);
-      const Point2 &a0 = r[a], &a1 = r[(a + 1) % n], &b0 = r[b], &b1 = r[(b + 1) % n];
-      bool bad;
-      if (b == a + 1 || (a == 0 && b == n - 1)) {
-        // adjacent: shared vertex s, other ends p and q; they fold back iff collinear and same side
-        const Point2& s = (b == a + 1) ? a1 : a0;
-        const Point2& p = (b == a + 1) ? a0 : a1;
-        const Point2& q = (b == a + 1) ? b1 : b0;
-        bad = orientation(p, s, q) == 0 && (p.x - s.x) * (q.x - s.x) + (p.y - s.y) * (q.y - s.y) > 0;
-      } else {
-        bad = segments_intersect(a0, a1, b0, b1);
-      }
-      if (bad && (!first || a < first->i || (a == first->i && b < first->j))) first = Hit{a, b};
+    for (size_t oj = oi + 1; oj < n && box[order[oj]].x0 <= box[i].x1; ++oj) {
+      if (!fk::meet(box[i], box[order[oj]])) continue;
+      const size_t a = std::min(i, order[oj]), b = std::max(i, order[oj]);
+      if (first && (a > first->i || (a == first->i && b > first->j))) continue;  // cannot be first
+      if (edges_bad(r, f, a, b)) first = Hit{a, b};
     }
   }
   if (first) {
@@ -104,14 +139,16 @@ void check_simple(const CleanRing& c, std::optional<long> item, const std::strin
   }
 }
 
-Ring validated_ring(const Ring& given, std::optional<long> item, const std::string& ring_name, bool ccw) {
-  CleanRing c = clean(given);
+Ring validated_ring(Ring given, std::optional<long> item, const std::string& ring_name, bool ccw) {
+  CleanRing c = clean(std::move(given));
   if (c.ring.size() < 3)
     throw Error(ErrorCode::too_few_vertices,
                 ring_name + " has " + std::to_string(c.ring.size()) + " distinct vertices (at least 3 needed)", item);
-  const Rational a2 = twice_signed_area(c.ring);
+  std::vector<fk::FPoint> f(c.ring.size());
+  for (size_t i = 0; i < c.ring.size(); ++i) f[i] = fk::approx(c.ring[i]);
+  const int a2 = area_sign(c.ring, f);
   if (a2 == 0) throw Error(ErrorCode::zero_area, ring_name + " encloses zero area", item);
-  check_simple(c, item, ring_name);
+  check_simple(c, f, item, ring_name);
   if ((a2 > 0) != ccw) std::reverse(c.ring.begin(), c.ring.end());
   return std::move(c.ring);
 }
@@ -130,10 +167,10 @@ bool rings_meet(const Ring& a, const Ring& b, size_t& va) {
 
 Polygon make_polygon(Ring outer, std::vector<Ring> holes, std::optional<long> item) {
   Polygon p;
-  p.outer = validated_ring(outer, item, "outer ring", true);
+  p.outer = validated_ring(std::move(outer), item, "outer ring", true);
   for (size_t h = 0; h < holes.size(); ++h) {
     const std::string name = "hole " + std::to_string(h);
-    Ring ring = validated_ring(holes[h], item, name, false);
+    Ring ring = validated_ring(std::move(holes[h]), item, name, false);
     size_t v = 0;
     if (rings_meet(ring, p.outer, v))
       throw Error(ErrorCode::hole_crossing, name + " touches or crosses the outer ring", item, static_cast<long>(v));

@@ -1,7 +1,12 @@
 // Exact JSON reader (issue #2: "nlohmann-json with its number-string callback").
 #include "packoracle/json_io.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -26,7 +31,7 @@ class ExactSax : public nlohmann::json_sax<Json> {
   bool number_integer(number_integer_t v) override { return put(Json(v)); }
   bool number_unsigned(number_unsigned_t v) override { return put(Json(v)); }
   bool number_float(number_float_t, const string_t& s) override { return put(Json(s)); }
-  bool string(string_t& v) override { return put(Json(v)); }
+  bool string(string_t& v) override { return put(Json(std::move(v))); }
   bool binary(binary_t& v) override { return put(Json::binary(v)); }
   bool start_object(std::size_t) override {
     Json* p = place(Json::object());
@@ -34,11 +39,13 @@ class ExactSax : public nlohmann::json_sax<Json> {
     return true;
   }
   bool key(string_t& k) override {
-    if (stack_.back()->contains(k)) {
-      error_ = "duplicate key '" + k + "'";
+    // one map lookup per key: the duplicate test and the slot the value goes into (issue #12 goal B)
+    auto r = stack_.back()->get_ref<Json::object_t&>().emplace(std::move(k), nullptr);
+    if (!r.second) {
+      error_ = "duplicate key '" + r.first->first + "'";
       return false;
     }
-    key_ = k;
+    slot_ = &r.first->second;
     return true;
   }
   bool end_object() override {
@@ -65,7 +72,8 @@ class ExactSax : public nlohmann::json_sax<Json> {
 
  private:
   std::vector<Json*> stack_;
-  std::string key_, error_;
+  Json* slot_ = nullptr;  // the value of the key just read
+  std::string error_;
   bool too_large_ = false;
   Json* place(Json v) {
     if (stack_.empty()) {
@@ -77,8 +85,8 @@ class ExactSax : public nlohmann::json_sax<Json> {
       top.push_back(std::move(v));
       return &top.back();
     }
-    top[key_] = std::move(v);
-    return &top[key_];
+    *slot_ = std::move(v);
+    return slot_;
   }
   bool put(Json v) {
     place(std::move(v));
@@ -114,15 +122,32 @@ std::string read_text_file(const std::string& path) {
   }
   // A directory opens as a stream on Linux and reads as nothing: it must not become an empty input
   // (an empty mesh turned a scene into "infeasible"); every read failure is io_error, exit 3.
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error(ErrorCode::io_error, "cannot read '" + path + "': it is a directory");
-  if (const auto size = std::filesystem::file_size(path, ec); !ec) limits::check_input_size(limits::InputCount::file_bytes, size, path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorCode::io_error, "cannot read '" + path + "'");
-  std::ostringstream ss;
-  if (in.peek() != std::ifstream::traits_type::eof()) ss << in.rdbuf();
-  if (in.bad()) throw Error(ErrorCode::io_error, "error reading '" + path + "'");
-  return ss.str();
+  // One stat, one open and read() straight into the string (issue #12 goal B: no stream copy).
+  struct stat st;
+  const bool stat_ok = ::stat(path.c_str(), &st) == 0;
+  if (stat_ok && S_ISDIR(st.st_mode)) throw Error(ErrorCode::io_error, "cannot read '" + path + "': it is a directory");
+  const bool regular = stat_ok && S_ISREG(st.st_mode);
+  if (regular) limits::check_input_size(limits::InputCount::file_bytes, static_cast<std::uint64_t>(st.st_size), path);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(ErrorCode::io_error, "cannot read '" + path + "'");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  std::string s;
+  // a regular file: its size plus one byte, so the final read sees the end without a regrowth
+  s.resize(regular ? static_cast<size_t>(st.st_size) + 1 : size_t(1) << 16);
+  size_t used = 0;
+  for (;;) {
+    if (used == s.size()) s.resize(2 * s.size());
+    const ssize_t k = ::read(fd, &s[used], s.size() - used);
+    if (k < 0 && errno == EINTR) continue;
+    if (k < 0) throw Error(ErrorCode::io_error, "error reading '" + path + "'");
+    if (k == 0) break;
+    used += static_cast<size_t>(k);
+  }
+  s.resize(used);
+  return s;
 }
 
 bool claim_output(OutputClaimant who) {

@@ -23,4 +23,20 @@ bool round_to_binary_fast(const Rational& x, int prec, Rational& out);
 Rational parse_exact_general(std::string_view text);
 Rational apply_number_model_general(const Rational& x, NumberModel model);
 
+
+// parse_exact(text) then apply_number_model(·, model), written into `out` (issue #12 goal B: the
+// short-literal case reuses out's limbs and the scratch's, no allocation). Same value, same errors.
+inline void read_exact_into(std::string_view text, NumberModel model, Rational& out, Rational& scratch) {
+  std::string_view s = text;
+  const bool negative = !s.empty() && s[0] == '-';
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
+  const bool sign_ok = !s.empty() && s[0] != '+' && s[0] != '-';
+  if (model == NumberModel::decimal) {
+    if (!(sign_ok && parse_decimal_fast(s, negative, out))) out = parse_exact_general(text);
+    return;
+  }
+  if (!(sign_ok && parse_decimal_fast(s, negative, scratch))) scratch = parse_exact_general(text);
+  if (!round_to_binary_fast(scratch, model == NumberModel::binary64 ? 53 : 24, out)) out = apply_number_model_general(scratch, model);
+}
+
 }  // namespace packoracle::detail

@@ -9,6 +9,7 @@
 
 #include "packoracle/error.hpp"
 #include "packoracle/input_limits.hpp"
+#include "src/io/sparrow_reader.hpp"
 
 namespace packoracle::certify {
 
@@ -73,6 +74,10 @@ bool is_axis_rectangle(const Polygon& p) {
   return true;
 }
 
+}  // namespace
+
+// shared with the direct sparrow reader (src/io/sparrow_reader.hpp)
+namespace detail {
 Container rectangle_container(const Rational& w, const Rational& h, const std::string& id) {
   if (w <= 0 || h <= 0) throw Error(ErrorCode::invalid_argument, "strip width and height must be > 0");
   Container c;
@@ -81,6 +86,11 @@ Container rectangle_container(const Rational& w, const Rational& h, const std::s
   c.is_rectangle = true;
   return c;
 }
+
+}  // namespace detail
+
+namespace {
+using detail::rectangle_container;
 
 // jagua-rs shape: {"type": simple_polygon|polygon|rectangle|multi_polygon, "data": ...}
 Polygon read_jagua_shape(const Json& s, NumberModel m, std::optional<long> item, const std::string& where) {
@@ -162,6 +172,9 @@ void read_jagua_placements(const Json& placed, NumberModel m, size_t container, 
   }
 }
 
+}  // namespace
+
+namespace detail {
 std::string resolve_instance(const std::string& solution_path, const std::string& rel) {
   fs::path r(rel);
   if (r.is_absolute()) return rel;
@@ -184,6 +197,12 @@ std::string stem_of(const std::string& path) {
   }
   return s;
 }
+
+}  // namespace detail
+
+namespace {
+using detail::resolve_instance;
+using detail::stem_of;
 
 Layout read_jagua(const Json& sol_doc, const ReadRequest& rq) {
   const NumberModel m = rq.numbers;
@@ -414,7 +433,16 @@ void check_layout_size(const Layout& L, const std::string& where) {
   limits::check_input_size(limits::InputCount::layout_items, L.placements.size(), where + ": placements");
 }
 
-std::vector<Layout> read_layouts(const ReadRequest& rq) { return read_layouts(read_json_file(rq.layout_path), rq); }
+// The direct reader first (issue #12 goal B); the DOM reader for every other document and every error.
+std::vector<Layout> read_layouts(const ReadRequest& rq) {
+  const std::string text = read_text_file(rq.layout_path);
+  if (std::optional<Layout> L = detail::read_sparrow_direct(rq, text)) {
+    std::vector<Layout> out;
+    out.push_back(std::move(*L));
+    return out;
+  }
+  return read_layouts(parse_json_exact(text, rq.layout_path), rq);
+}
 
 std::vector<Layout> read_layouts(const Json& d, const ReadRequest& rq) {
   const InputFormat f = rq.format == InputFormat::automatic ? detect_format(d) : rq.format;

@@ -29,17 +29,19 @@ Rational to_rational(const mpfr_t x) {
 }
 
 // translated(rotated_quarter_turns(p, k), t) in one pass, without the intermediate polygon
-// (issue #12 goal B): the same exact values, rings reserved.
+// (issue #12 goal B): the same exact values, each computed in place into its vertex (a pushed
+// temporary point would be moved, and a Rational's move allocates).
 Polygon quarter_turned_translated(const Polygon& p, int k, const Point2& t) {
   auto map_ring = [&](const Ring& r) {
-    Ring o;
-    o.reserve(r.size());
-    for (const Point2& v : r) {
+    Ring o(r.size());
+    for (size_t i = 0; i < r.size(); ++i) {
+      const Point2& v = r[i];
+      Point2& w = o[i];
       switch (k) {
-        case 1: o.push_back({t.x - v.y, v.x + t.y}); break;
-        case 2: o.push_back({t.x - v.x, t.y - v.y}); break;
-        case 3: o.push_back({v.y + t.x, t.y - v.x}); break;
-        default: o.push_back({v.x + t.x, v.y + t.y}); break;
+        case 1: w.x = t.x - v.y, w.y = v.x + t.y; break;
+        case 2: w.x = t.x - v.x, w.y = t.y - v.y; break;
+        case 3: w.x = v.y + t.x, w.y = t.y - v.x; break;
+        default: w.x = v.x + t.x, w.y = v.y + t.y; break;
       }
     }
     return o;

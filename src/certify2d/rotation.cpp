@@ -10,7 +10,14 @@
 
 namespace packoracle::certify {
 
-Rational reduce_degrees(const Rational& deg) { return floor_mod(deg, 360); }
+// floor_mod(deg, 360); an integer angle (the common case) without GMP division (issue #12 goal B).
+Rational reduce_degrees(const Rational& deg) {
+  if (deg.get_den() == 1 && deg.get_num().fits_slong_p()) {
+    const long d = deg.get_num().get_si() % 360;
+    return Rational(d < 0 ? d + 360 : d);
+  }
+  return floor_mod(deg, 360);
+}
 
 namespace {
 
@@ -88,10 +95,8 @@ TrigEnclosure trig_enclosure(const Rational& deg_in, int bits) {
 PlacedShape place(const Polygon& shape, const Rational& rotation_deg, const Point2& t, int bits) {
   PlacedShape out;
   const Rational r = reduce_degrees(rotation_deg);
-  const Rational quarters = r / 90;
-  if (quarters.get_den() == 1) {
-    const int k = static_cast<int>(quarters.get_num().get_si());
-    out.polygon = quarter_turned_translated(shape, k, t);
+  if (r.get_den() == 1 && r.get_num().get_si() % 90 == 0) {  // r ∈ [0, 360): k quarter turns
+    out.polygon = quarter_turned_translated(shape, static_cast<int>(r.get_num().get_si() / 90), t);
     return out;
   }
   // Midpoint map M = [[c, −s], [s, c]] with c, s the interval midpoints. M has det c²+s² > 0, so

@@ -57,7 +57,7 @@ void check_radius(const Polygon& shape, const Rational& deg, const Point2& t, in
   const PlacedShape ps = place(shape, deg, t, bits);
   RC_ASSERT(!ps.exact);
   RC_ASSERT(ps.polygon.outer.size() == shape.outer.size());
-  const double r = ps.radius.get_d();
+  const double r = std::nextafter(ps.radius.get_d(), HUGE_VAL);  // get_d truncates: one step up is >= the radius
   for (size_t k = 0; k < shape.outer.size(); ++k) {
     const double shift = true_shift(deg, shape.outer[k], t, ps.polygon.outer[k], 4 * bits + 64);
     RC_ASSERT(shift <= r);

@@ -118,7 +118,8 @@ TEST_CASE("make_polygon: filtered validation = brute-force exact validation", "[
     (want.rfind("ok", 0) == 0 ? ok : bad)++;
     RC_ASSERT(actual(r) == want);
   });
-  CHECK(ok > 10);  // the generator reaches both outcomes
+  INFO("simple " << ok << ", refused " << bad);
+  CHECK(ok > 10);  // the generator reaches both outcomes (about half each)
   CHECK(bad > 10);
 }
 

@@ -10,7 +10,14 @@
 
 namespace packoracle::certify {
 
-Rational reduce_degrees(const Rational& deg) { return floor_mod(deg, 360); }
+// floor_mod(deg, 360); an integer angle (the common case) without GMP division (issue #12 goal B).
+Rational reduce_degrees(const Rational& deg) {
+  if (deg.get_den() == 1 && deg.get_num().fits_slong_p()) {
+    const long d = deg.get_num().get_si() % 360;
+    return Rational(d < 0 ? d + 360 : d);
+  }
+  return floor_mod(deg, 360);
+}
 
 namespace {
 
@@ -29,17 +36,19 @@ Rational to_rational(const mpfr_t x) {
 }
 
 // translated(rotated_quarter_turns(p, k), t) in one pass, without the intermediate polygon
-// (issue #12 goal B): the same exact values, rings reserved.
+// (issue #12 goal B): the same exact values, each computed in place into its vertex (a pushed
+// temporary point would be moved, and a Rational's move allocates).
 Polygon quarter_turned_translated(const Polygon& p, int k, const Point2& t) {
   auto map_ring = [&](const Ring& r) {
-    Ring o;
-    o.reserve(r.size());
-    for (const Point2& v : r) {
+    Ring o(r.size());
+    for (size_t i = 0; i < r.size(); ++i) {
+      const Point2& v = r[i];
+      Point2& w = o[i];
       switch (k) {
-        case 1: o.push_back({t.x - v.y, v.x + t.y}); break;
-        case 2: o.push_back({t.x - v.x, t.y - v.y}); break;
-        case 3: o.push_back({v.y + t.x, t.y - v.x}); break;
-        default: o.push_back({v.x + t.x, v.y + t.y}); break;
+        case 1: w.x = t.x - v.y, w.y = v.x + t.y; break;
+        case 2: w.x = t.x - v.x, w.y = t.y - v.y; break;
+        case 3: w.x = v.y + t.x, w.y = t.y - v.x; break;
+        default: w.x = v.x + t.x, w.y = v.y + t.y; break;
       }
     }
     return o;
@@ -86,10 +95,8 @@ TrigEnclosure trig_enclosure(const Rational& deg_in, int bits) {
 PlacedShape place(const Polygon& shape, const Rational& rotation_deg, const Point2& t, int bits) {
   PlacedShape out;
   const Rational r = reduce_degrees(rotation_deg);
-  const Rational quarters = r / 90;
-  if (quarters.get_den() == 1) {
-    const int k = static_cast<int>(quarters.get_num().get_si());
-    out.polygon = quarter_turned_translated(shape, k, t);
+  if (r.get_den() == 1 && r.get_num().get_si() % 90 == 0) {  // r ∈ [0, 360): k quarter turns
+    out.polygon = quarter_turned_translated(shape, static_cast<int>(r.get_num().get_si() / 90), t);
     return out;
   }
   // Midpoint map M = [[c, −s], [s, c]] with c, s the interval midpoints. M has det c²+s² > 0, so

@@ -9,6 +9,7 @@
 
 #include "src/pack3d/drop3d.hpp"
 #include "src/pack3d/pair_filter.hpp"
+#include "src/pack3d/plane_cert.hpp"
 #include "src/pack3d/solid_ops.hpp"
 #include "packoracle/resource_limits.hpp"
 #include "src/core/worker_threads.hpp"
@@ -83,7 +84,10 @@ Rational det(const Matrix3& r) {
 
 }  // namespace
 
-PairResult classify_pair(const Mesh& a, const Mesh& b) {
+namespace {
+
+// The corefinement path (docs/certify3d.md §pairs 1–5).
+PairResult classify_exact(const Mesh& a, const Mesh& b) {
   PairResult r;
   const detail3d::SolidIntersection x = detail3d::intersect_solids(a, b);
   r.intersection_volume = x.volume;
@@ -97,13 +101,62 @@ PairResult classify_pair(const Mesh& a, const Mesh& b) {
   return r;
 }
 
+// Issue #12 (§pairs 0b): identical copies overlap by exactly the solid's volume; the witness is a
+// constructed interior point, re-verified by both exact classifiers.
+std::optional<PairResult> identical_pair(const Mesh& a, const detail3d::FilterMesh& fa, const Mesh& b,
+                                         const detail3d::FilterMesh& fb) {
+  if (fa.box != fb.box || !detail3d::same_solid(a, b)) return std::nullopt;
+  const std::optional<Point3> w = detail3d::interior_point(a);
+  if (!w) return std::nullopt;
+  if (detail3d::ExactSolid(a).side(*w) != 1 || detail3d::ExactSolid(b).side(*w) != 1)
+    throw Error(ErrorCode::internal, "constructed witness of identical copies is not strictly inside both");
+  PairResult r;
+  r.relation = PairRelation::overlap;
+  r.intersection_volume = mesh_volume(a);
+  r.witness = w;
+  return r;
+}
+
+// Issue #12 (§pairs 0c): a separating face plane proves the interiors disjoint; the closed solids
+// then meet iff their parts on that plane meet.
+std::optional<PairRelation> plane_pair(const Mesh& a, const detail3d::FilterMesh& fa, const Mesh& b,
+                                       const detail3d::FilterMesh& fb) {
+  const auto p = detail3d::separating_plane(a, fa, b, fb);
+  if (!p) return std::nullopt;
+  return detail3d::meet_on_plane(a, fa, b, fb, *p) ? PairRelation::touching : PairRelation::separate;
+}
+
+// The filter's verdict, then the exact shortcuts, then corefinement.
+PairResult classify_filtered(const Mesh& a, const detail3d::FilterMesh& fa, const Mesh& b, const detail3d::FilterMesh& fb,
+                             detail3d::FilterVerdict v) {
+  PairResult r;
+  r.intersection_volume = 0;
+  if (v == detail3d::FilterVerdict::separate) return r;  // separate, volume 0, no witness
+  if (auto x = identical_pair(a, fa, b, fb)) return *x;
+  if (v == detail3d::FilterVerdict::unknown)
+    if (auto rel = plane_pair(a, fa, b, fb)) {
+      r.relation = *rel;
+      return r;
+    }
+  return classify_exact(a, b);
+}
+
+}  // namespace
+
+PairResult classify_pair(const Mesh& a, const Mesh& b) {
+  return classify_filtered(a, detail3d::filter_mesh(a), b, detail3d::filter_mesh(b), detail3d::FilterVerdict::unknown);
+}
+
 PairRelation pair_relation(const Mesh& a, const Mesh& b) {
-  switch (detail3d::filter_pair(a, detail3d::filter_mesh(a), b, detail3d::filter_mesh(b))) {
+  const detail3d::FilterMesh fa = detail3d::filter_mesh(a), fb = detail3d::filter_mesh(b);
+  switch (detail3d::filter_pair(a, fa, b, fb)) {
     case detail3d::FilterVerdict::separate: return PairRelation::separate;
     case detail3d::FilterVerdict::overlap: return PairRelation::overlap;
     case detail3d::FilterVerdict::unknown: break;
   }
-  return classify_pair(a, b).relation;
+  if (fa.box == fb.box && detail3d::same_solid(a, b)) return PairRelation::overlap;
+  if (auto rel = plane_pair(a, fa, b, fb)) return *rel;
+  return classify_exact(a, b).relation;
 }
 
 std::optional<DropHit> drop_against(const Mesh& moving, const Mesh& obstacle, bool obstacle_is_complement,
@@ -172,10 +225,7 @@ Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options) {
     PairResult r;
     if (rep.stones[i].mesh_valid && rep.stones[j].mesh_valid) {
       const Mesh &a = scene.stones[i].placed, &b = scene.stones[j].placed;
-      if (detail3d::filter_pair(a, fmesh[i], b, fmesh[j]) == detail3d::FilterVerdict::separate)
-        r.relation = PairRelation::separate, r.intersection_volume = 0;
-      else
-        r = classify_pair(a, b);
+      r = classify_filtered(a, fmesh[i], b, fmesh[j], detail3d::filter_pair(a, fmesh[i], b, fmesh[j]));
     } else {
       r.relation = PairRelation::unchecked;
     }

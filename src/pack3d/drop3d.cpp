@@ -9,6 +9,7 @@
 #include <set>
 
 #include "packoracle/mesh_check.hpp"
+#include "src/pack3d/plane_cert.hpp"
 #include "src/pack3d/solid_ops.hpp"
 
 namespace packoracle::detail3d {
@@ -222,6 +223,7 @@ MeshView::MeshView(const Mesh& m) : mesh(&m) {
     min_z = bb.min.z, max_z = bb.max.z;
   }
   volume = mesh_volume(m);
+  filter = filter_mesh(m);
 }
 
 std::vector<std::pair<Rational, DropEvent>> drop_candidates(const MeshView& A, const MeshView& B,
@@ -290,6 +292,9 @@ std::vector<std::pair<Rational, DropEvent>> drop_candidates(const MeshView& A, c
 std::optional<DropHit> drop_time(const MeshView& A, const MeshView& B, bool complement,
                                  const std::optional<Rational>& stop) {
   if (stop && sgn(*stop) <= 0) return std::nullopt;  // nothing can come before t = 0
+  // Issue #12: a face plane with A below-or-beside it and B above-or-beside it (n_z ≥ 0 toward B)
+  // keeps separating A − t·e_z from B for every t ≥ 0: no contact ends the drop (a sliding wall).
+  if (!complement && separating_plane(*A.mesh, A.filter, *B.mesh, B.filter, true)) return std::nullopt;
   const auto cand = drop_candidates(A, B, stop);
   // Contact at t = 0 is only a candidate if an event says so; c0 = 0 is the start either way.
   const bool contact_at_zero = !cand.empty() && sgn(cand.front().first) == 0;
@@ -320,7 +325,10 @@ std::optional<DropHit> drop_time(const MeshView& A, const MeshView& B, bool comp
         if (sa->side({w.x, w.y, w.z + t}) > 0) return true;
       }
     }
-    const SolidIntersection x = intersect_solids(shifted_down(ma, t), mb, false);
+    const Mesh at = shifted_down(ma, t);
+    // Issue #12: a separating face plane at this t proves "no overlap" without corefinement.
+    if (!complement && separating_plane(at, filter_mesh(at), mb, B.filter)) return false;
+    const SolidIntersection x = intersect_solids(at, mb, false);
     return complement ? x.volume < A.volume : sgn(x.volume) > 0;
   };
   for (std::size_t j = 0; j < c.size(); ++j) {

@@ -9,6 +9,7 @@
 
 #include "packoracle/certify3d.hpp"
 #include "packoracle/mesh.hpp"
+#include "src/pack3d/pair_filter.hpp"
 
 namespace packoracle::detail3d {
 
@@ -28,6 +29,7 @@ struct MeshView {
   DBox box;
   Rational min_z, max_z;
   Rational volume;  // exact signed volume
+  FilterMesh filter;  // fk images, for the separating-plane certificate (issue #12)
 };
 
 // Sorted distinct candidate times t in [0, stop) (all t ≥ 0 without stop) with the smallest event kind

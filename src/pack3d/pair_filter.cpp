@@ -71,12 +71,12 @@ int triangle_pair(const Tri& A, std::size_t fa, const Tri& B, std::size_t fb) {
   return 2;
 }
 
-// Faces of m whose boxes meet r, sorted by their lower x.
-std::vector<std::uint32_t> faces_in(const FilterMesh& f, const Box6& r) {
+// Faces of m whose boxes meet r, sorted by their lower coordinate on `axis`.
+std::vector<std::uint32_t> faces_in(const FilterMesh& f, const Box6& r, int axis) {
   std::vector<std::uint32_t> out;
   for (std::uint32_t i = 0; i < f.fbox.size(); ++i)
     if (meet(f.fbox[i], r)) out.push_back(i);
-  std::sort(out.begin(), out.end(), [&](std::uint32_t a, std::uint32_t b) { return f.fbox[a][0] < f.fbox[b][0]; });
+  std::sort(out.begin(), out.end(), [&](std::uint32_t a, std::uint32_t b) { return f.fbox[a][axis] < f.fbox[b][axis]; });
   return out;
 }
 
@@ -128,18 +128,23 @@ FilterMesh filter_mesh(const Mesh& m) {
 FilterVerdict filter_pair(const Mesh& a, const FilterMesh& fa, const Mesh& b, const FilterMesh& fb) {
   const Tri A{a, fa}, B{b, fb};
   if (meet(fa.box, fb.box)) {
-    // Sweep over x of the faces in the common box: every pair whose boxes meet is tested.
+    // Sweep of the faces in the common box along its longest axis (issue #12: along x, the faces of a
+    // wall x = c would all be active at once): every pair whose boxes meet is tested. The verdict
+    // does not depend on the order (overlap iff some pair crosses).
     const Box6 r = intersect(fa.box, fb.box);
-    const std::vector<std::uint32_t> la = faces_in(fa, r), lb = faces_in(fb, r);
+    int ax = 0;
+    for (int k = 1; k < 3; ++k)
+      if (r[k + 3] - r[k] > r[ax + 3] - r[ax]) ax = k;
+    const std::vector<std::uint32_t> la = faces_in(fa, r, ax), lb = faces_in(fb, r, ax);
     bool unknown = false;
     std::size_t j0 = 0;
-    std::vector<std::uint32_t> active;  // faces of b with lower x ≤ the current face's upper x
+    std::vector<std::uint32_t> active;  // faces of b with lower end ≤ the current face's upper end
     for (std::uint32_t ia : la) {
       const Box6& ba = fa.fbox[ia];
-      while (j0 < lb.size() && fb.fbox[lb[j0]][0] <= ba[3]) active.push_back(lb[j0++]);
+      while (j0 < lb.size() && fb.fbox[lb[j0]][ax] <= ba[ax + 3]) active.push_back(lb[j0++]);
       for (std::size_t k = 0; k < active.size();) {
         const Box6& bb = fb.fbox[active[k]];
-        if (bb[3] < ba[0]) {  // ends before this face (and every later one, sorted by lower x) starts
+        if (bb[ax + 3] < ba[ax]) {  // ends before this face (and every later one, sorted by lower x) starts
           active[k] = active.back(), active.pop_back();
           continue;
         }

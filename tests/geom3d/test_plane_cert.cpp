@@ -150,7 +150,9 @@ TEST_CASE("plane_cert: wall contacts agree with the corefinement relation", "[ce
     switch (*rc::gen::inRange(0, 5)) {
       case 0: return d;
       case 1: return d + Rational(*rc::gen::element(-1, 1)) * ratio(1, 1000000000000);
-      case 2: return Rational(std::nextafter(d.get_d(), *rc::gen::arbitrary<bool>() ? 10.0 : -10.0));
+      case 2:  // (not at 0: a 2^-1074 coordinate makes the corefinement oracle take minutes)
+        if (sgn(d) == 0) return ratio(*rc::gen::element(-1, 1), 1000000000000);
+        return Rational(std::nextafter(d.get_d(), *rc::gen::arbitrary<bool>() ? 10.0 : -10.0));
       case 3: return Rational(Rational(d + ratio(*rc::gen::inRange(-9, 10), 10)).get_d());
       default: return d + ratio(*rc::gen::inRange(-5, 6), 4);
     }
@@ -159,7 +161,9 @@ TEST_CASE("plane_cert: wall contacts agree with the corefinement relation", "[ce
     const int na = *rc::gen::inRange(1, 3), nb = *rc::gen::inRange(1, 4);
     const Mesh a0 = grid_box_mesh({0, 0, 0}, {1, 1, 1}, na);
     const Rational x = *rc::gen::arbitrary<bool>() ? Rational(1) : near(Rational(1)), y = near(Rational(*rc::gen::inRange(-1, 2))), z = near(ratio(*rc::gen::inRange(-2, 3), 2));
-    const Mesh b0 = grid_box_mesh({x, y, z}, {x + near(Rational(1)), y + 1, z + ratio(1, 2)}, nb);
+    Rational w = near(Rational(1));
+    if (sgn(w) <= 0) w = 1;  // a valid (outward, nondegenerate) box
+    const Mesh b0 = grid_box_mesh({x, y, z}, {x + w, y + 1, z + ratio(1, 2)}, nb);
     Matrix3 r = quaternion_to_matrix(1, 0, 0, 0);
     if (*rc::gen::arbitrary<bool>())
       r = quaternion_to_matrix(*rc::gen::inRange(1, 5), *rc::gen::inRange(-3, 4), *rc::gen::inRange(-3, 4), *rc::gen::inRange(-3, 4));

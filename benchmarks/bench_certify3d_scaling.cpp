@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <functional>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>

@@ -80,7 +80,9 @@ struct Certify3dReport {
 Certify3dReport certify3d(const Scene& scene, const Certify3dOptions& options = {});
 
 // Building blocks, exposed for tests (exact):
-// Relation of two closed valid solids, exact intersection volume and witness.
+// Relation of two closed valid solids, exact intersection volume and witness. Identical copies
+// (an exact sort) and pairs split by a face plane are settled without corefinement (issue #12;
+// docs/certify3d.md §pairs 0b–0c).
 PairResult classify_pair(const Mesh& a, const Mesh& b);
 // The relation alone (issue #12): a proven floating-point filter first (docs/filtered_kernel.md §9),
 // classify_pair only when it cannot tell; no intersection volume is computed for filtered pairs.

@@ -9,6 +9,8 @@
 
 #include "fuzz/certify_check.hpp"
 #include "packoracle/layout_formats.hpp"
+#include "src/io/sparrow_reader.hpp"
+#include "tests/layout_dump.hpp"
 
 namespace fuzz {
 
@@ -51,11 +53,27 @@ inline int run_layout(const uint8_t* data, size_t size, packoracle::certify::Inp
         rq.instance_path = "/nonexistent/packoracle-fuzz-instance.json";
       }
     }
-    const Json doc = parse_json_exact(text, "fuzz.json");
-    if (split && !rq.instance_path->rfind("/nonexistent", 0) && doc.is_object() && doc.contains("items") &&
-        doc.contains("solution"))
-      rq.instance_path.reset();  // a combined instance + solution document
-    for (const certify::Layout& L : certify::read_layouts(doc, rq)) {
+    // the direct sparrow reader (issue #12 goal B) answers only where the DOM reader gives the
+    // same Layout; it never throws
+    std::optional<certify::Layout> direct;
+    if (format == certify::InputFormat::jagua) direct = certify::detail::read_sparrow_direct(rq, text);
+    std::vector<certify::Layout> layouts;
+    try {
+      const Json doc = parse_json_exact(text, "fuzz.json");
+      if (split && !rq.instance_path->rfind("/nonexistent", 0) && doc.is_object() && doc.contains("items") &&
+          doc.contains("solution")) {
+        rq.instance_path.reset();  // a combined instance + solution document (not the direct reader's)
+        direct.reset();
+      }
+      layouts = certify::read_layouts(doc, rq);
+    } catch (const Error&) {
+      FUZZ_CHECK(!direct, "the direct sparrow reader answered where the DOM reader refused");
+      throw;
+    }
+    if (direct)
+      FUZZ_CHECK(layouts.size() == 1 && test::layout_dump(*direct) == test::layout_dump(layouts[0]),
+                 "the direct sparrow reader and the DOM reader read different layouts");
+    for (const certify::Layout& L : layouts) {
       check_layout(L);
       if (!small_layout(L, 160)) continue;
       certify::Options opt;

@@ -7,7 +7,6 @@
 
 namespace packoracle::selfx {
 namespace {
-constexpr int kU = fk::kUnknown;
 
 bool certified(int s) { return s == 1 || s == -1; }
 

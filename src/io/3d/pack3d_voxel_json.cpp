@@ -9,8 +9,6 @@ namespace packoracle {
 namespace {
 
 OrderedJson id_json(const std::string& id, bool is_number) { return is_number ? OrderedJson::parse(id) : OrderedJson(id); }
-OrderedJson opt_q(const std::optional<Rational>& q) { return q ? to_json(*q) : OrderedJson(nullptr); }
-OrderedJson opt_d(const std::optional<Rational>& q) { return q ? OrderedJson(to_double(*q)) : OrderedJson(nullptr); }
 OrderedJson idx3(const std::array<long, 3>& a) { return OrderedJson::array({a[0], a[1], a[2]}); }
 const char* turns_name(const Pose& p) {
   return p.kind == Pose::Kind::identity ? "identity" : p.kind == Pose::Kind::quaternion ? "quaternion" : "axis_turn";

@@ -207,10 +207,11 @@ def test_polygon_object_roundtrips():
 
 
 def test_gil_is_released_during_kernels():
-    # A big NFP takes a while; another Python thread must make progress during the call.
+    # A big NFP takes a while; another Python thread must make progress during the call. A star
+    # (radius 1000 / 750 alternating: non-convex, so no convex fast path; ~0.4 s on an idle machine).
     import math
-    ring = [(round(1000 * math.cos(2 * math.pi * k / 160)) + (k % 2) * 7, round(1000 * math.sin(2 * math.pi * k / 160)))
-            for k in range(160)]
+    ring = [(round((1000 - 250 * (k % 2)) * math.cos(2 * math.pi * k / 80)),
+             round((1000 - 250 * (k % 2)) * math.sin(2 * math.pi * k / 80))) for k in range(80)]
     a = po.Polygon(ring)
     ticks = [0]
     stop = threading.Event()

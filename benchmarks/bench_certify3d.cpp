@@ -23,6 +23,7 @@
 #include <iostream>
 #include <map>
 
+#include "benchmarks/epick_mesh.hpp"
 #include "benchmarks/stack_scene.hpp"
 #include "packoracle/certify3d.hpp"
 #include "packoracle/certify3d_json.hpp"
@@ -60,15 +61,9 @@ std::string scene_json(const std::vector<std::string>& files, int cols, const Ra
   return s + "]}";
 }
 
-using EK = CGAL::Epick;
-using ESM = CGAL::Surface_mesh<EK::Point_3>;
-ESM to_epick(const Mesh& m) {
-  ESM sm;
-  std::vector<ESM::Vertex_index> v;
-  for (const Point3& p : m.vertices) v.push_back(sm.add_vertex(EK::Point_3(to_double(p.x), to_double(p.y), to_double(p.z))));
-  for (const auto& f : m.faces) sm.add_face(v[f[0]], v[f[1]], v[f[2]]);
-  return sm;
-}
+using bench::EK;
+using bench::ESM;
+using bench::to_epick;
 
 void run(const std::string& name, const std::vector<std::string>& files, int cols, const Rational& pitch,
          const Rational& lift, const Rational& wall, bool stack, unsigned jobs) {

@@ -25,6 +25,7 @@
 #include "packoracle/certify3d.hpp"
 #include "packoracle/mesh_check.hpp"
 #include "packoracle/scene3d.hpp"
+#include "benchmarks/epick_mesh.hpp"
 #include "tests/geom3d/grid_box.hpp"
 
 using namespace packoracle;
@@ -35,15 +36,9 @@ namespace {
 
 double secs(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-using EK = CGAL::Epick;
-using ESM = CGAL::Surface_mesh<EK::Point_3>;
-ESM to_epick(const Mesh& m) {
-  ESM sm;
-  std::vector<ESM::Vertex_index> v;
-  for (const Point3& p : m.vertices) v.push_back(sm.add_vertex(EK::Point_3(to_double(p.x), to_double(p.y), to_double(p.z))));
-  for (const auto& f : m.faces) sm.add_face(v[f[0]], v[f[1]], v[f[2]]);
-  return sm;
-}
+using bench::EK;
+using bench::ESM;
+using bench::to_epick;
 
 Pose pose_of(const Matrix3& r, const Point3& t) {
   Pose p;

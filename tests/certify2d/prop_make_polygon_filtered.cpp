@@ -119,8 +119,10 @@ TEST_CASE("make_polygon: filtered validation = brute-force exact validation", "[
     RC_ASSERT(actual(r) == want);
   });
   INFO("simple " << ok << ", refused " << bad);
-  CHECK(ok > 10);  // the generator reaches both outcomes (about half each)
-  CHECK(bad > 10);
+  // the generator reaches both outcomes (about half each); relative to the cases run, since the
+  // sanitized runs use 15 cases (docs/robustness.md)
+  CHECK((ok > 0 && ok * 10 >= ok + bad));
+  CHECK((bad > 0 && bad * 10 >= ok + bad));
 }
 
 TEST_CASE("make_polygon: a 1e-30 fold and a 1-ulp touch are decided exactly", "[shape]") {

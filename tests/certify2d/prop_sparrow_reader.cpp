@@ -166,8 +166,9 @@ TEST_CASE("sparrow direct reader = nlohmann DOM reader on generated documents", 
   const fs::path dir = fs::temp_directory_path() / ("packoracle_prop_sparrow_" + std::to_string(getpid()));
   fs::create_directories(dir / "instances" / "spp");
   const std::string sol_path = (dir / "gen.solution.json").string();
-  long direct = 0, dom_ok = 0;
+  long direct = 0, dom_ok = 0, cases = 0;
   rc::prop("direct answer = DOM answer; read_layouts = DOM outcome", [&] {
+    ++cases;
     g_clean = *rc::gen::arbitrary<bool>();
     Docs d = gen_docs("instances/spp/gen.json");
     const bool corrupt_solution = *rc::gen::arbitrary<bool>();
@@ -198,8 +199,10 @@ TEST_CASE("sparrow direct reader = nlohmann DOM reader on generated documents", 
     RC_ASSERT(both.text == dom.text);
   });
   fs::remove_all(dir);
-  INFO("direct " << direct << ", DOM ok " << dom_ok);
-  CHECK(direct > 2);  // the direct reader is not vacuous (~20 % of the cases answer)
+  INFO("direct " << direct << ", DOM ok " << dom_ok << ", cases " << cases);
+  // the direct reader is not vacuous (~20 % of the cases answer; relative to the cases run, since
+  // the sanitized runs use 15 cases)
+  CHECK((direct > 0 && direct * 20 >= cases));
   CHECK(dom_ok > direct / 2);
   CHECK(dom_ok > 0);
 }

@@ -35,7 +35,7 @@ std::vector<Polygon> hull_of_sums(const Polygon& a, const Polygon& b) {
 
 // A double in [-r, r] on a 2^-20 grid, or a decimal read as binary64 (0.1 is not 1/10 here).
 double gen_double(int r) {
-  if (*rc::gen::inRange(0, 2) == 0) return std::ldexp(*rc::gen::inRange(-r << 20, (r << 20) + 1), -20);
+  if (*rc::gen::inRange(0, 2) == 0) return std::ldexp(*rc::gen::inRange(-r * 1048576, r * 1048576 + 1), -20);
   return static_cast<double>(*rc::gen::inRange(-1000 * r, 1000 * r + 1)) / 1000.0;  // binary64 of k/1000
 }
 Rational nudge(double d) {  // ±0..2 ulp

@@ -35,6 +35,8 @@ void check_keys(const Json& v, std::initializer_list<const char*> allowed, const
 const Json& require(const Json& v, const char* key, const std::string& where);
 
 OrderedJson to_json(const Rational& x);                     // "p/q"
+// The output convention of every writer: o[key] = "p/q", o[key + "_double"] = its nearest double.
+void put_exact(OrderedJson& o, const std::string& key, const Rational& x);
 OrderedJson to_json(const Point2& p);                       // ["x", "y"]
 OrderedJson to_json(const Ring& r);
 OrderedJson to_json(const Polygon& p);                      // {"outer": ..., "holes": ...}

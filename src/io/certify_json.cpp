@@ -20,8 +20,7 @@ OrderedJson to_json(const Enclosure& e) {
 // `key` + `key_double` when exact, `key_enclosure` otherwise
 void put_measure(OrderedJson& v, const std::string& key, const Measure& m) {
   if (const Rational* x = std::get_if<Rational>(&m)) {
-    v[key] = packoracle::to_json(*x);
-    v[key + "_double"] = to_double(*x);
+    put_exact(v, key, *x);
   } else {
     v[key + "_enclosure"] = to_json(std::get<Enclosure>(m));
   }
@@ -220,16 +219,13 @@ OrderedJson counts_json(const Report& r) {
 OrderedJson to_json(const Metrics& m) {
   OrderedJson j = OrderedJson::object();
   j["placed_count"] = m.placed_count;
-  j["placed_area"] = packoracle::to_json(m.placed_area);
-  j["placed_area_double"] = to_double(m.placed_area);
+  put_exact(j, "placed_area", m.placed_area);
   j["container_area"] = packoracle::to_json(m.container_area);
-  j["utilization"] = packoracle::to_json(m.utilization);
-  j["utilization_double"] = to_double(m.utilization);
+  put_exact(j, "utilization", m.utilization);
   if (m.strip) {
     j["strip_length"] = packoracle::to_json(m.strip->length);
     j["strip_height"] = packoracle::to_json(m.strip->height);
-    j["density"] = packoracle::to_json(m.strip->density);
-    j["density_double"] = to_double(m.strip->density);
+    put_exact(j, "density", m.strip->density);
     j["used_length"] = m.strip->used_length ? packoracle::to_json(*m.strip->used_length) : OrderedJson(nullptr);
   } else {
     j["strip_length"] = nullptr;
@@ -260,8 +256,7 @@ OrderedJson to_json(const ClaimCheck& c) {
   if (c.exact_value) {
     j["claimed"] = to_double(*c.claimed_value);
     j["claimed_text"] = c.text;
-    j["exact"] = packoracle::to_json(*c.exact_value);
-    j["exact_double"] = to_double(*c.exact_value);
+    put_exact(j, "exact", *c.exact_value);
     j["agrees_to_digits_given"] = c.agrees;
     j["digits"] = c.digits;
   } else {

@@ -15,8 +15,7 @@ OrderedJson part_json(const diff2d::DiffPart& p, const char* evidence_key) {
   canonicalize(r);
   OrderedJson o = OrderedJson::object();
   o["region"] = to_json(r);
-  o["area"] = to_json(p.area);
-  o["area_double"] = to_double(p.area);
+  put_exact(o, "area", p.area);
   o["witness"] = point_or_null(p.witness);
   if (evidence_key) o[evidence_key] = point_or_null(p.evidence);
   return o;
@@ -59,8 +58,7 @@ OrderedJson to_json(const diff2d::LayoutDiff& d) {
     OrderedJson v = OrderedJson::object();
     v["outside_sheet"] = s.outside_sheet;
     v["overlaps"] = s.overlaps;
-    v["overlap_area"] = to_json(s.overlap_area);
-    v["overlap_area_double"] = to_double(s.overlap_area);
+    put_exact(v, "overlap_area", s.overlap_area);
     o["violations"] = std::move(v);
     o["distance2_to_feasible"] = s.distance2 ? to_json(*s.distance2) : OrderedJson(nullptr);
     o["distance_to_feasible_double"] = s.distance2 ? OrderedJson(std::sqrt(to_double(*s.distance2))) : OrderedJson(nullptr);
@@ -76,8 +74,7 @@ OrderedJson to_json(const diff2d::LayoutDiff& d) {
   sum["steps"] = d.steps.size();
   sum["steps_outside_feasible"] = d.steps_outside_f;
   sum["steps_not_bottom_left"] = d.steps_not_bottom_left;
-  sum["layout_utilization"] = to_json(d.layout_area / d.sheet_area);
-  sum["layout_utilization_double"] = to_double(d.layout_area / d.sheet_area);
+  put_exact(sum, "layout_utilization", d.layout_area / d.sheet_area);
   OrderedJson ex = OrderedJson::object();
   size_t placed = 0;
   OrderedJson pos = OrderedJson::array();
@@ -86,8 +83,7 @@ OrderedJson to_json(const diff2d::LayoutDiff& d) {
     pos.push_back(p ? to_json(*p) : OrderedJson(nullptr));
   }
   ex["placed"] = placed;
-  ex["utilization"] = to_json(d.exact_placed_area / d.sheet_area);
-  ex["utilization_double"] = to_double(d.exact_placed_area / d.sheet_area);
+  put_exact(ex, "utilization", d.exact_placed_area / d.sheet_area);
   ex["positions"] = std::move(pos);
   OrderedJson o = OrderedJson::object();
   o["summary"] = std::move(sum);

@@ -15,8 +15,7 @@ OrderedJson validate_document(const Polygon& shape, NumberModel numbers) {
   doc["numbers"] = to_string(numbers);
   doc["shape"] = to_json(shape);
   const Rational a = area(shape);
-  doc["area"] = to_json(a);
-  doc["area_double"] = to_double(a);
+  put_exact(doc, "area", a);
   return doc;
 }
 

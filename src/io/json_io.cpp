@@ -253,6 +253,10 @@ Polygon read_shape(const Json& v, NumberModel model, std::optional<long> item, c
 }
 
 OrderedJson to_json(const Rational& x) { return to_string(x); }
+void put_exact(OrderedJson& o, const std::string& key, const Rational& x) {
+  o[key] = to_string(x);
+  o[key + "_double"] = to_double(x);
+}
 OrderedJson to_json(const Point2& p) { return OrderedJson::array({to_string(p.x), to_string(p.y)}); }
 OrderedJson to_json(const Ring& r) {
   OrderedJson a = OrderedJson::array();

@@ -58,8 +58,7 @@ OrderedJson to_json(const SettleReport& r, const Scene& scene) {
     const SettleStone& s = r.stones[i];
     OrderedJson o = OrderedJson::object();
     o["id"] = id_json(scene.stones[i]);
-    o["drop"] = to_json(s.drop);
-    o["drop_double"] = to_double(s.drop);
+    put_exact(o, "drop", s.drop);
     o["translation"] = p3(s.translation);
     OrderedJson cs = OrderedJson::array();
     for (const Contact& c : r.contacts)

@@ -41,8 +41,7 @@ OrderedJson to_json(const Certify3dReport& r) {
     OrderedJson o = OrderedJson::object();
     o["id"] = id_json(s);
     o["valid"] = s.mesh_valid;
-    o["volume"] = to_json(s.volume);
-    o["volume_double"] = to_double(s.volume);
+    put_exact(o, "volume", s.volume);
     o["inside"] = s.inside;
     o["drop_distance"] = s.mesh_valid ? opt_rational(s.drop_distance) : OrderedJson(nullptr);
     o["drop_distance_double"] = s.mesh_valid ? opt_double(s.drop_distance) : OrderedJson(nullptr);
@@ -54,10 +53,8 @@ OrderedJson to_json(const Certify3dReport& r) {
     if (!s.rigid) {
       OrderedJson d = OrderedJson::object();
       d["status"] = "not_rigid";
-      d["orthonormality_deviation"] = to_json(s.orthonormality_deviation);
-      d["orthonormality_deviation_double"] = to_double(s.orthonormality_deviation);
-      d["det_minus_one"] = to_json(s.det_minus_one);
-      d["det_minus_one_double"] = to_double(s.det_minus_one);
+      put_exact(d, "orthonormality_deviation", s.orthonormality_deviation);
+      put_exact(d, "det_minus_one", s.det_minus_one);
       o["pose"] = d;
     }
     o["mesh"] = s.mesh;
@@ -86,8 +83,7 @@ OrderedJson to_json(const Certify3dReport& r) {
   mj["rho_container_double"] = opt_double(m.rho_container);
   mj["rho_bbox"] = opt_rational(m.rho_bbox);
   mj["rho_bbox_double"] = opt_double(m.rho_bbox);
-  mj["used_height"] = to_json(m.used_height);
-  mj["used_height_double"] = to_double(m.used_height);
+  put_exact(mj, "used_height", m.used_height);
   mj["floor_area"] = to_json(m.floor_area);
   mj["container_volume"] = to_json(m.container_volume);
   mj["volume_sum"] = to_json(m.volume_sum);
@@ -125,22 +121,18 @@ OrderedJson certify3d_summary_json(const Certify3dReport& r) {
     OrderedJson e = OrderedJson::object();
     e["a"] = id_json(r.stones[p.a]);
     e["b"] = id_json(r.stones[p.b]);
-    e["volume"] = to_json(p.intersection_volume);
-    e["volume_double"] = to_double(p.intersection_volume);
+    put_exact(e, "volume", p.intersection_volume);
     overlaps.push_back(std::move(e));
   }
-  o["overlap_volume"] = to_json(total);
-  o["overlap_volume_double"] = to_double(total);
+  put_exact(o, "overlap_volume", total);
   o["overlaps"] = std::move(overlaps);
   OrderedJson outside = OrderedJson::array();
   for (const StoneResult& s : r.stones)
     if (!s.inside) outside.push_back(id_json(s));
   o["outside_stones"] = std::move(outside);
   const Metrics& m = r.metrics;
-  o["used_height"] = to_json(m.used_height);
-  o["used_height_double"] = to_double(m.used_height);
-  o["volume_sum"] = to_json(m.volume_sum);
-  o["volume_sum_double"] = to_double(m.volume_sum);
+  put_exact(o, "used_height", m.used_height);
+  put_exact(o, "volume_sum", m.volume_sum);
   o["rho_honest"] = opt_rational(m.rho_honest);
   o["rho_honest_double"] = opt_double(m.rho_honest);
   o["rho_bbox"] = opt_rational(m.rho_bbox);

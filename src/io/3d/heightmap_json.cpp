@@ -20,8 +20,7 @@ OrderedJson to_json(const HeightmapReport& r, bool all_cells) {
   o["non_conservative"] = r.non_conservative;
   o["cells_without_sample"] = r.cells_without_sample;
   o["conservative"] = r.conservative;
-  o["worst_deficit"] = to_json(r.worst_deficit);
-  o["worst_deficit_double"] = to_double(r.worst_deficit);
+  put_exact(o, "worst_deficit", r.worst_deficit);
   o["worst_cell"] = r.worst_cell ? OrderedJson::array({r.cells[*r.worst_cell].i, r.cells[*r.worst_cell].j})
                                  : OrderedJson(nullptr);
   OrderedJson cells = OrderedJson::array();
@@ -35,8 +34,7 @@ OrderedJson to_json(const HeightmapReport& r, bool all_cells) {
     e["sampled_bottom"] = c.sampled_bottom ? to_json(*c.sampled_bottom) : OrderedJson(nullptr);
     e["sampled_top"] = c.sampled_top ? to_json(*c.sampled_top) : OrderedJson(nullptr);
     e["kind"] = to_string(c.kind());
-    e["deficit"] = to_json(c.deficit);
-    e["deficit_double"] = to_double(c.deficit);
+    put_exact(e, "deficit", c.deficit);
     cells.push_back(e);
   }
   o[all_cells ? "cells" : "non_conservative_cells"] = cells;

@@ -34,8 +34,7 @@ OrderedJson to_json(const MeshReport& r) {
   o["nonmanifold_edges"] = r.nonmanifold_edges;
   o["nonmanifold_vertices"] = r.nonmanifold_vertices;
   o["orientation_conflicts"] = r.orientation_conflicts;
-  o["volume"] = to_json(r.volume);
-  o["volume_double"] = to_double(r.volume);
+  put_exact(o, "volume", r.volume);
   OrderedJson cvol = OrderedJson::array();
   for (const auto& v : r.component_volumes) cvol.push_back(to_json(v));
   o["component_volumes"] = cvol;

@@ -36,8 +36,7 @@ OrderedJson to_json(const VoxelPackResult& r) {
   OrderedJson doc = OrderedJson::object();
   doc["packer"] = "voxel";
   doc["numbers"] = to_string(r.scene.numbers);
-  doc["voxel"] = to_json(r.voxel);
-  doc["voxel_double"] = to_double(r.voxel);
+  put_exact(doc, "voxel", r.voxel);
   doc["occupancy"] = to_string(r.occupancy);
   doc["grid_origin"] = OrderedJson::array({to_json(r.grid_origin.x), to_json(r.grid_origin.y), to_json(r.grid_origin.z)});
   doc["grid"] = idx3(r.grid);
@@ -79,8 +78,7 @@ OrderedJson to_json(const VoxelPackResult& r) {
     st["moved_per_round"] = r.settle->moved_per_round;
     Rational total = 0;
     for (const SettleStone& s : r.settle->stones) total += s.drop;
-    st["total_drop"] = to_json(total);
-    st["total_drop_double"] = to_double(total);
+    put_exact(st, "total_drop", total);
     st["contact_count"] = r.settle->contacts.size();
     doc["settle"] = std::move(st);
   } else {

@@ -9,10 +9,8 @@ OrderedJson to_json(const ProxyReport& r) {
   OrderedJson o = OrderedJson::object();
   o["mesh_volume"] = to_json(r.mesh_volume);
   o["union_volume"] = to_json(r.union_volume);
-  o["missed_volume"] = to_json(r.missed_volume);
-  o["missed_volume_double"] = to_double(r.missed_volume);
-  o["false_volume"] = to_json(r.false_volume);
-  o["false_volume_double"] = to_double(r.false_volume);
+  put_exact(o, "missed_volume", r.missed_volume);
+  put_exact(o, "false_volume", r.false_volume);
   o["all_convex"] = r.all_convex;
   OrderedJson ps = OrderedJson::array();
   for (const auto& p : r.pieces) {

@@ -101,11 +101,17 @@ PairResult classify_exact(const Mesh& a, const Mesh& b) {
   return r;
 }
 
-// Issue #12 (§pairs 0b): identical copies overlap by exactly the solid's volume; the witness is a
-// constructed interior point, re-verified by both exact classifiers.
+// Issue #12 (§pairs 0b): the same exact point set (equal exact vertices give equal outward boxes, so
+// the box test only skips the sort).
+bool identical_copies(const Mesh& a, const detail3d::FilterMesh& fa, const Mesh& b, const detail3d::FilterMesh& fb) {
+  return fa.box == fb.box && detail3d::same_solid(a, b);
+}
+
+// Identical copies overlap by exactly the solid's volume; the witness is a constructed interior
+// point, re-verified by both exact classifiers.
 std::optional<PairResult> identical_pair(const Mesh& a, const detail3d::FilterMesh& fa, const Mesh& b,
                                          const detail3d::FilterMesh& fb) {
-  if (fa.box != fb.box || !detail3d::same_solid(a, b)) return std::nullopt;
+  if (!identical_copies(a, fa, b, fb)) return std::nullopt;
   const std::optional<Point3> w = detail3d::interior_point(a);
   if (!w) return std::nullopt;
   if (detail3d::ExactSolid(a).side(*w) != 1 || detail3d::ExactSolid(b).side(*w) != 1)
@@ -154,7 +160,7 @@ PairRelation pair_relation(const Mesh& a, const Mesh& b) {
     case detail3d::FilterVerdict::overlap: return PairRelation::overlap;
     case detail3d::FilterVerdict::unknown: break;
   }
-  if (fa.box == fb.box && detail3d::same_solid(a, b)) return PairRelation::overlap;
+  if (identical_copies(a, fa, b, fb)) return PairRelation::overlap;
   if (auto rel = plane_pair(a, fa, b, fb)) return *rel;
   return classify_exact(a, b).relation;
 }
